@@ -1,0 +1,45 @@
+# pendulab: the two commands of the README, and a third that refreshes notebook outputs.
+#   make book      build the HTML book into _build/html (every notebook executed)
+#   make test      unit tests + nbval on every notebook
+#   make refresh   re-execute the notebooks and store their outputs
+
+PYTHON ?= $(shell command -v python3.11 || command -v python3)
+VENV   := .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.installed
+NOTEBOOKS := $(sort $(wildcard book/*.ipynb))
+MATHJAX := node_modules/mathjax/es5/tex-svg.js
+
+.PHONY: book test refresh venv clean data
+
+venv: $(STAMP)
+
+$(STAMP): requirements.lock pyproject.toml
+	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check -r requirements.lock
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
+	touch $@
+
+$(MATHJAX): package.json package-lock.json
+	npm ci --no-audit --no-fund --loglevel=error
+	touch $@
+
+test: $(STAMP)
+	MPLBACKEND=Agg $(BIN)/python -m pytest -n 2 --dist loadfile \
+		--nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg
+
+book: $(STAMP) $(MATHJAX)
+	rm -rf _build/html _build/.assets
+	mkdir -p _build/.assets
+	cp -r node_modules/mathjax/es5 _build/.assets/mathjax
+	$(BIN)/jupyter-book build . --warningiserror --keep-going
+	test -f _build/html/index.html
+
+refresh: $(STAMP)
+	$(BIN)/jupyter execute --inplace $(NOTEBOOKS)
+
+data: $(STAMP)
+	$(BIN)/python -m pendulab synthesize data
+
+clean:
+	rm -rf _build

@@ -1,0 +1,12 @@
+format: jb-book
+root: book/intro
+parts:
+  - caption: "Lab report: identification"
+    numbered: true
+    chapters:
+      - file: book/01_pendulum
+      - file: book/02_servo
+      - file: book/03_full_plant
+  - caption: "Back matter"
+    chapters:
+      - file: book/references

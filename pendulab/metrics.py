@@ -1,0 +1,34 @@
+"""Figures of merit that compare a model's response with a measurement."""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["percent_error", "fit_percent", "rms"]
+
+
+def rms(x: np.ndarray) -> float:
+    """Root mean square."""
+    x = np.asarray(x, dtype=float)
+    return float(np.sqrt(np.mean(x**2)))
+
+
+def percent_error(measured: np.ndarray, simulated: np.ndarray) -> float:
+    """Relative error norm ``100 ||y - y_model||_2 / ||y||_2`` (%).
+
+    This is the error measure used for Table 1 of the lab report; the report
+    does not define its own, so the number is ours, not a reproduction.
+    """
+    y = np.asarray(measured, dtype=float)
+    error = y - np.asarray(simulated, dtype=float)
+    norm = float(np.linalg.norm(y))
+    if norm == 0:
+        raise ValueError("the measured signal is identically zero")
+    return 100.0 * float(np.linalg.norm(error)) / norm
+
+
+def fit_percent(measured: np.ndarray, simulated: np.ndarray) -> float:
+    """MATLAB's ``compare`` fit, ``100 (1 - ||y - y_model|| / ||y - mean(y)||)`` (%)."""
+    y = np.asarray(measured, dtype=float)
+    error = y - np.asarray(simulated, dtype=float)
+    return 100.0 * (1.0 - float(np.linalg.norm(error)) / float(np.linalg.norm(y - y.mean())))
