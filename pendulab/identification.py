@@ -10,10 +10,12 @@ estimates the dead time).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
+from pathlib import Path
 
 import control as ct
 import numpy as np
+import pandas as pd
 from scipy.ndimage import median_filter
 from scipy.optimize import least_squares
 
@@ -25,6 +27,7 @@ from .data import (
     require_samples,
 )
 from .delay import delayed_step_response
+from .metrics import percent_error
 from .plants import (
     critically_damped_servo_tf,
     full_plant_ss,
@@ -44,6 +47,10 @@ __all__ = [
     "PendulumIdentification",
     "identify_pendulum",
     "simulate_free_response",
+    "noise_sensitivity",
+    "peak_envelope",
+    "local_damping",
+    "critical_settling_constant",
     "FreeServoFit",
     "CriticalServoFit",
     "SettlingTimeFit",
@@ -65,9 +72,25 @@ MIN_FREE_RESPONSE_SAMPLES = 200
 #: Minimum samples after the step for a step-response fit.
 MIN_STEP_SAMPLES = 30
 
-#: ``x`` solving ``(1 + x) exp(-x) = 0.02``: the 2 % settling time of a critically
-#: damped pair is ``5.834 / omega``, not the ``4 / omega`` the report uses.
-CRITICAL_SETTLING_CONSTANT = 5.8339
+
+
+def critical_settling_constant(band: float = 0.02) -> float:
+    """``x`` solving ``(1 + x) e^{-x} = band``.
+
+    A critically damped pair ``omega^2 / (s + omega)^2`` settles into
+    ``+/- band`` of its final value at ``t_s = x / omega``. For the 2 % band
+    ``x = 5.834``; the report's ``t_s = 4 / omega`` is the rule for the
+    envelope ``e^{-zeta omega_n t}`` of an *underdamped* pair.
+    """
+    from scipy.optimize import brentq
+
+    if not 0 < band < 1:
+        raise ValueError(f"band must be between 0 and 1, got {band:g}")
+    return float(brentq(lambda x: (1 + x) * np.exp(-x) - band, 1e-9, 100.0))
+
+
+#: ``critical_settling_constant(0.02)``: the 2 % settling time of a double pole is ``5.834 / omega``.
+CRITICAL_SETTLING_CONSTANT = critical_settling_constant(0.02)
 
 
 # --------------------------------------------------------------------------- pendulum
@@ -334,6 +357,10 @@ class PendulumIdentification:
         }
 
 
+def _format_complex(p: complex) -> str:
+    return f"{p.real:.3f} {'+' if p.imag >= 0 else '-'} {abs(p.imag):.3f}j"
+
+
 def _pairs(values) -> list[list[float]]:
     return [[float(np.real(v)), float(np.imag(v))] for v in values]
 
@@ -376,6 +403,109 @@ def simulate_free_response(
     t = np.asarray(t, dtype=float)
     response = ct.initial_response(sys, T=t - t[0], X0=[angle, rate])
     return np.asarray(response.outputs, dtype=float)
+
+
+def noise_sensitivity(
+    t: np.ndarray,
+    clean_theta: np.ndarray,
+    noise_levels,
+    repetitions: int = 5,
+    seed: int = 0,
+) -> pd.DataFrame:
+    """How white sensor noise moves each pendulum estimator.
+
+    For each noise standard deviation, ``repetitions`` noisy copies of
+    ``clean_theta`` are made and the natural frequency and damping ratio
+    are estimated by the report's AR(2) least squares, by instrumental
+    variables and by the damped-sinusoid fit.
+
+    Parameters
+    ----------
+    t : array_like
+        Sample times (s).
+    clean_theta : array_like
+        A noiseless free response (rad).
+    noise_levels : iterable of float
+        Noise standard deviations (rad).
+    repetitions : int
+        Noisy copies per level.
+    seed : int
+        Seed of the noise.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per (noise level, estimator, repetition), with columns
+        ``noise_std``, ``estimator``, ``natural_frequency`` (rad/s; NaN-free:
+        real AR poles are reported through ``omega_n = sqrt(p1 p2)``) and
+        ``damping_ratio``.
+    """
+    t = np.asarray(t, float)
+    clean = np.asarray(clean_theta, float)
+    dt = float(t[1] - t[0])
+    rng = np.random.default_rng(seed)
+    rows = []
+    for level in noise_levels:
+        for repetition in range(repetitions):
+            y = clean + rng.normal(0.0, level, len(clean))
+            for name, coefficients in (("AR(2) least squares", ar2_least_squares(y)),
+                                       ("AR(2) instrumental variables", ar2_instrumental_variables(y))):
+                poles = discrete_to_continuous_poles(ar_discrete_poles(coefficients), dt)
+                try:
+                    wn, zeta = poles_to_natural_frequency(poles)
+                except ValueError:
+                    wn, zeta = 0.0, 1.0
+                rows.append({"noise_std": level, "estimator": name, "repetition": repetition,
+                             "natural_frequency": wn, "damping_ratio": zeta})
+            fit = fit_damped_sinusoid(t, y)
+            rows.append({"noise_std": level, "estimator": "damped-sinusoid fit", "repetition": repetition,
+                         "natural_frequency": fit.natural_frequency, "damping_ratio": fit.damping_ratio})
+    return pd.DataFrame.from_records(rows)
+
+
+def peak_envelope(t: np.ndarray, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Times (s) and magnitudes (rad) of the local extrema of ``|theta - rest|``.
+
+    One extremum per half period: the largest ``|theta|`` between two
+    consecutive crossings of the rest value (the median of the last tenth).
+    """
+    t = np.asarray(t, float)
+    x = np.asarray(theta, float)
+    x = x - np.median(x[-max(1, len(x) // 10):])
+    crossings = np.flatnonzero(np.signbit(x[1:]) != np.signbit(x[:-1])) + 1
+    times, peaks = [], []
+    for start, stop in zip(crossings[:-1], crossings[1:]):
+        if stop - start < 3:
+            continue
+        i = start + int(np.argmax(np.abs(x[start:stop])))
+        times.append(t[i])
+        peaks.append(abs(x[i]))
+    return np.array(times), np.array(peaks)
+
+
+def local_damping(t: np.ndarray, theta: np.ndarray) -> pd.DataFrame:
+    """Damping ratio between consecutive peaks of the same sign, against amplitude.
+
+    For peaks ``A_k`` and ``A_{k+2}`` one period apart the logarithmic
+    decrement is ``delta = ln(A_k / A_{k+2})`` and, for light damping,
+    ``zeta = delta / (2 pi)``. Comparing peaks of the same sign cancels a
+    small offset of the rest value. A linear model has the same ``zeta`` at
+    every amplitude; a ``zeta`` that grows with amplitude is the signature
+    of aerodynamic (quadratic) drag.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``time`` (s), ``amplitude`` (rad, geometric mean of the two
+        peaks) and ``damping_ratio``.
+    """
+    times, peaks = peak_envelope(t, theta)
+    ratio = peaks[:-2] / peaks[2:]
+    return pd.DataFrame({
+        "time": 0.5 * (times[:-2] + times[2:]),
+        "amplitude": np.sqrt(peaks[:-2] * peaks[2:]),
+        "damping_ratio": np.log(ratio) / (2 * np.pi),
+    })
 
 
 # --------------------------------------------------------------------------- servo
@@ -518,6 +648,24 @@ class ServoIdentification:
         """Average 2 % settling time, measured from the step (s)."""
         return float(np.mean([s.settling.settling_time for s in self.steps]))
 
+    def table(self) -> pd.DataFrame:
+        """One row per step: command, the three fits, and the dead time."""
+        rows = []
+        for s in self.steps:
+            rows.append({
+                "recording": Path(s.source).stem,
+                "u (rad)": round(s.step.amplitude, 4),
+                "free poles (rad/s)": _format_complex(s.free.poles[0]),
+                "free overshoot (%)": round(s.free.overshoot, 2),
+                "t_s (s)": round(s.settling.settling_time, 3),
+                "-4/t_s (rad/s)": round(s.settling.pole, 3),
+                "critical p (rad/s)": round(s.critical.pole, 3),
+                "gamma": round(s.critical.gain, 2),
+                "DC gain": round(s.critical.dc_gain, 4),
+                "dead time (s)": round(s.critical.delay, 4),
+            })
+        return pd.DataFrame.from_records(rows)
+
     def to_dict(self) -> dict:
         free = [s.free for s in self.steps]
         return {
@@ -544,11 +692,14 @@ def _rest_level(y: np.ndarray, step: StepEvent) -> float:
     return float(np.mean(y[: step.index]))
 
 
-def fit_free_servo(recording: Recording) -> FreeServoFit:
-    """Fit ``gamma/(s^2 + beta s + alpha)`` with no dead time, by output-error least squares.
+def fit_free_servo(recording: Recording, delay: float = 0.0) -> FreeServoFit:
+    """Fit ``gamma/(s^2 + beta s + alpha)`` by output-error least squares.
 
-    This is the analogue of MATLAB's ``tfest`` with two poles and no zeros,
-    the fit the report rejects (§2.3.1) because its poles come out complex.
+    With ``delay = 0`` (the default) this is the analogue of MATLAB's
+    ``tfest`` with two poles, no zeros and no dead time: the fit the report
+    rejects (§2.3.1) because its poles come out complex. Give the dead time
+    (s) found by :func:`fit_critically_damped_servo` to see what the same
+    free fit does once the delay is accounted for.
     """
     step, t, phi = _step_signals(recording, "phi")
     rest = _rest_level(phi, step)
@@ -558,7 +709,7 @@ def fit_free_servo(recording: Recording) -> FreeServoFit:
 
     def model(p):
         gain, beta, alpha = p
-        return delayed_step_response(servo_tf(gain, beta, alpha), t, step.time, step.amplitude)
+        return delayed_step_response(servo_tf(gain, beta, alpha), t, step.time, step.amplitude, delay)
 
     start = [critical.dc_gain * omega0**2, 2 * omega0, omega0**2]
     solution = least_squares(lambda p: model(p) - target, start, x_scale="jac",
@@ -711,6 +862,51 @@ class PlantIdentification:
         """Worst dead time over the steps (s)."""
         return float(max(s.delay for s in self.steps))
 
+    def table(self, window: float = 5.0) -> pd.DataFrame:
+        """One row per step: best dead time, the step's own K, and the error of the common model.
+
+        The error is :func:`pendulab.metrics.percent_error` over ``window``
+        seconds from the step, for the model with the common ``K``.
+        """
+        rows = []
+        for s in self.steps:
+            inside = (s.t >= s.step.time) & (s.t < s.step.time + window)
+            rows.append({
+                "recording": Path(s.source).stem,
+                "u (rad)": round(s.step.amplitude, 4),
+                "dead time (s)": round(s.delay, 4),
+                "own K": round(s.gain, 4),
+                f"error over {window:g} s (%)": round(
+                    percent_error(s.measured[inside], s.simulated(self.plant_gain)[inside]), 2),
+            })
+        return pd.DataFrame.from_records(rows)
+
+
+def _best_delays(recordings, unit_ss, max_delay):
+    """For each plant step: the dead time on a quarter-sample grid whose own best gain fits best."""
+    fits = []
+    for recording in recordings:
+        step, t, theta = _step_signals(recording, "theta")
+        y = theta - _rest_level(theta, step)
+        grid = np.arange(0.0, max_delay + 1e-12, recording.sample_time / 4)
+        best = None
+        for delay in grid:
+            y1 = delayed_step_response(unit_ss, t, step.time, step.amplitude, delay)
+            gain = float(y @ y1) / float(y1 @ y1)
+            cost = float(np.sum((y - gain * y1) ** 2))
+            if best is None or cost < best[0]:
+                best = (cost, delay, gain, y1)
+        _, delay, gain, y1 = best
+        fits.append(PlantStepFit(source=recording.source, step=step, delay=float(delay), gain=gain,
+                                 t=t, measured=y, unit_response=y1))
+    return fits
+
+
+def _common_gain(fits) -> float:
+    numerator = sum(float(f.measured @ f.unit_response) for f in fits)
+    denominator = sum(float(f.unit_response @ f.unit_response) for f in fits)
+    return numerator / denominator
+
 
 def identify_plant(
     recordings: list[Recording],
@@ -719,6 +915,7 @@ def identify_plant(
     pendulum_a1: float,
     pendulum_a0: float,
     max_delay: float = 0.15,
+    fit_pendulum_damping: bool = False,
 ) -> PlantIdentification:
     """Estimate ``K`` by regression on all full-plant steps (report §2.4.1).
 
@@ -728,29 +925,49 @@ def identify_plant(
     quarter sample; the dead time whose best per-step gain leaves the
     smallest residual is kept. ``K`` is then the least-squares gain over all
     steps at once, ``K = sum <y, y1> / sum <y1, y1>``.
+
+    Parameters
+    ----------
+    recordings : list of Recording
+        Full-plant steps (columns ``t, u, theta``).
+    servo_gain, servo_pole : float
+        ``gamma`` (rad/s^2) and ``p`` (rad/s) of the critically damped servo.
+    pendulum_a1, pendulum_a0 : float
+        Pendulum denominator ``s^2 + a1 s + a0`` (1/s, 1/s^2).
+    max_delay : float
+        Largest dead time searched (s).
+    fit_pendulum_damping : bool
+        Also re-estimate ``a1`` from the step recordings. The resonant part
+        of each step response scales like ``K / a1``, so ``K`` inherits any
+        error in the pendulum's damping; when the damping depends on the
+        amplitude (chapter 1), the free response's ``a1`` is not the one that
+        applies to the steps.
     """
     if not recordings:
         raise ValueError("identify_plant needs at least one recording")
-    unit = full_plant_tf(1.0, servo_gain, servo_pole, pendulum_a1, pendulum_a0)
-    unit_ss = ct.ss(unit)
-    fits = []
-    for recording in recordings:
-        step, t, theta = _step_signals(recording, "theta")
-        y = theta - _rest_level(theta, step)
-        grid = np.arange(0.0, max_delay + 1e-12, recording.sample_time / 4)
-        best = None
-        for delay in grid:
-            y1 = delayed_step_response(unit_ss, t, step.time, step.amplitude, delay)
-            energy = float(y1 @ y1)
-            gain = float(y @ y1) / energy
-            cost = float(np.sum((y - gain * y1) ** 2))
-            if best is None or cost < best[0]:
-                best = (cost, delay, gain, y1)
-        _, delay, gain, y1 = best
-        fits.append(PlantStepFit(source=recording.source, step=step, delay=float(delay), gain=gain,
-                                 t=t, measured=y, unit_response=y1))
-    numerator = sum(float(f.measured @ f.unit_response) for f in fits)
-    denominator = sum(float(f.unit_response @ f.unit_response) for f in fits)
-    return PlantIdentification(plant_gain=numerator / denominator, servo_gain=servo_gain,
+
+    def unit_model(a1):
+        return ct.ss(full_plant_tf(1.0, servo_gain, servo_pole, a1, pendulum_a0))
+
+    fits = _best_delays(recordings, unit_model(pendulum_a1), max_delay)
+    if fit_pendulum_damping:
+        from scipy.optimize import minimize_scalar
+
+        def refit(a1):
+            sys = unit_model(a1)
+            return [replace(f, unit_response=delayed_step_response(sys, f.t, f.step.time, f.step.amplitude, f.delay))
+                    for f in fits]
+
+        def cost(log_a1):
+            trial = refit(np.exp(log_a1))
+            gain = _common_gain(trial)
+            return sum(float(np.sum((f.measured - gain * f.unit_response) ** 2)) for f in trial)
+
+        centre = np.log(pendulum_a1)
+        solution = minimize_scalar(cost, bounds=(centre - np.log(5.0), centre + np.log(5.0)), method="bounded",
+                                   options={"xatol": 1e-4})
+        pendulum_a1 = float(np.exp(solution.x))
+        fits = _best_delays(recordings, unit_model(pendulum_a1), max_delay)
+    return PlantIdentification(plant_gain=_common_gain(fits), servo_gain=servo_gain,
                                servo_pole=servo_pole, pendulum_a1=pendulum_a1,
                                pendulum_a0=pendulum_a0, steps=fits)

@@ -23,6 +23,8 @@ __all__ = [
     "critically_damped_servo_tf",
     "full_plant_tf",
     "full_plant_ss",
+    "pendulum_period_ratio",
+    "pendulum_linearization",
 ]
 
 
@@ -135,3 +137,52 @@ def full_plant_ss(
     C = [[1.0, 0.0, 0.0, 0.0]]
     return ct.ss(A, B, C, [[0.0]], inputs="u", outputs="theta",
                  states=["theta", "theta_dot", "phi", "phi_dot"], name="plant")
+
+
+def pendulum_period_ratio(amplitude: float) -> float:
+    """Period of the undamped nonlinear pendulum over the linear one, at swing ``amplitude`` (rad).
+
+    ``T / T0 = 2 K(sin^2(amplitude / 2)) / pi`` with ``K`` the complete elliptic
+    integral of the first kind (parameter ``m = k^2``).
+    """
+    from scipy.special import ellipk
+
+    return float(2.0 * ellipk(np.sin(amplitude / 2.0) ** 2) / np.pi)
+
+
+def pendulum_linearization() -> dict:
+    """Derive the linearized pendulum of report §2.2 with sympy.
+
+    Starting from ``I theta'' + b theta' + m g l sin(theta) = tau`` with
+    ``I = m l^2``, replace ``sin(theta)`` by its first-order Taylor polynomial
+    about ``theta = 0`` and take the Laplace transform with zero initial
+    conditions.
+
+    Returns
+    -------
+    dict
+        ``"nonlinear"`` and ``"linear"`` (sympy equations), ``"A"``, ``"B"``
+        (state matrices for ``x = [theta, theta']``) and ``"transfer_function"``
+        (``Theta(s)/Tau(s)``).
+    """
+    import sympy as sp
+
+    t, s = sp.symbols("t s")
+    m, l, g, b = sp.symbols("m l g b", positive=True)
+    theta = sp.Function("theta")(t)
+    tau = sp.Function("tau")(t)
+    inertia = m * l**2
+    nonlinear = sp.Eq(inertia * theta.diff(t, 2) + b * theta.diff(t) + m * g * l * sp.sin(theta), tau)
+    x = sp.Symbol("x")
+    sine_first_order = sp.series(sp.sin(x), x, 0, 2).removeO().subs(x, theta)
+    linear = sp.Eq(nonlinear.lhs.subs(sp.sin(theta), sine_first_order), tau)
+    acceleration = sp.solve(linear, theta.diff(t, 2))[0]
+    A = sp.Matrix([[0, 1], [sp.diff(acceleration, theta), sp.diff(acceleration, theta.diff(t))]])
+    B = sp.Matrix([[0], [sp.diff(acceleration, tau)]])
+    Theta, Tau = sp.symbols("Theta Tau")
+    laplace = linear.lhs.subs({theta.diff(t, 2): s**2 * Theta, theta.diff(t): s * Theta}).subs(theta, Theta)
+    transfer = sp.solve(sp.Eq(laplace, Tau), Theta)[0] / Tau
+    # Written as the report does: (1/(m l^2)) / (s^2 + b/(m l^2) s + g/l).
+    transfer = (1 / inertia) / sp.expand(sp.cancel(1 / (transfer * inertia)))
+    return {"nonlinear": nonlinear, "linear": linear, "A": sp.simplify(A), "B": B,
+            "transfer_function": transfer}

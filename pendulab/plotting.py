@@ -10,7 +10,10 @@ import matplotlib as mpl
 import matplotlib.pyplot as plt
 import numpy as np
 
-__all__ = ["STYLE", "use_style", "figure", "plot_measured_vs_model", "COLORS"]
+__all__ = [
+    "STYLE", "COLORS", "use_style", "figure", "plot_series", "plot_response_grid",
+    "plot_noise_sensitivity", "plot_local_damping",
+]
 
 #: Colours: measurement, our model, the report's model, extra.
 COLORS = {"measured": "0.45", "model": "#1f6fb4", "report": "#d1495b", "extra": "#2a9d8f", "truth": "#e9a13b"}
@@ -45,17 +48,110 @@ def figure(nrows: int = 1, ncols: int = 1, **kwargs):
     return plt.subplots(nrows, ncols, **kwargs)
 
 
-def plot_measured_vs_model(ax, t, measured, model=None, *, report=None, ylabel="angle (rad)",
-                           measured_label="recording", model_label="our model",
-                           report_label="report's model", degrees: bool = False):
-    """Draw a recording with our model and, optionally, the report's model on ``ax``."""
+_SERIES_STYLES = [
+    {"color": COLORS["measured"], "lw": 2.6, "alpha": 0.55},
+    {"color": COLORS["model"], "lw": 1.4},
+    {"color": COLORS["report"], "lw": 1.3, "ls": "--"},
+    {"color": COLORS["extra"], "lw": 1.3, "ls": "-."},
+    {"color": COLORS["truth"], "lw": 1.3, "ls": ":"},
+]
+
+
+def plot_series(ax, t, series: dict, *, ylabel: str = "angle (deg)", degrees: bool = True,
+                xlim=None, legend: bool = True):
+    """Draw several signals against time; the first is styled as the measurement.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    t : array_like
+        Time (s), shared by every series.
+    series : dict
+        ``label -> values`` (rad); drawn in order, first as the recording.
+    degrees : bool
+        Convert radians to degrees for display.
+    """
     scale = 180.0 / np.pi if degrees else 1.0
-    ax.plot(t, scale * np.asarray(measured), color=COLORS["measured"], lw=1.0, label=measured_label)
-    if model is not None:
-        ax.plot(t, scale * np.asarray(model), color=COLORS["model"], label=model_label)
-    if report is not None:
-        ax.plot(t, scale * np.asarray(report), color=COLORS["report"], ls="--", label=report_label)
+    t = np.asarray(t, float)
+    for i, (label, values) in enumerate(series.items()):
+        ax.plot(t, scale * np.asarray(values, float), label=label, **_SERIES_STYLES[i % len(_SERIES_STYLES)])
     ax.set_xlabel("time (s)")
     ax.set_ylabel(ylabel)
-    ax.legend(loc="best")
+    if xlim is not None:
+        ax.set_xlim(*xlim)
+        inside = (t >= xlim[0]) & (t <= xlim[1])
+        values = np.concatenate([scale * np.asarray(v, float)[inside] for v in series.values()])
+        if values.size:
+            low, high = float(values.min()), float(values.max())
+            margin = 0.08 * max(high - low, 1e-12)
+            ax.set_ylim(low - margin, high + margin)
+    if legend:
+        ax.legend(loc="best")
     return ax
+
+
+def plot_response_grid(panels: list, *, ncols: int = 2, ylabel: str = "angle (deg)", degrees: bool = True,
+                       height: float = 2.6):
+    """A grid of :func:`plot_series` panels; returns the figure.
+
+    Parameters
+    ----------
+    panels : list of dict
+        Each with ``"title"``, ``"t"``, ``"series"`` and optionally ``"xlim"``.
+    """
+    nrows = int(np.ceil(len(panels) / ncols))
+    fig, axes = figure(nrows, ncols, figsize=(7.0, height * nrows), squeeze=False)
+    for ax, panel in zip(axes.flat, panels):
+        plot_series(ax, panel["t"], panel["series"], ylabel=ylabel, degrees=degrees,
+                    xlim=panel.get("xlim"), legend=False)
+        ax.set_title(panel["title"])
+    for ax in list(axes.flat)[len(panels):]:
+        ax.set_visible(False)
+    handles, labels = axes.flat[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="outside lower center", ncols=len(labels))
+    return fig
+
+
+def plot_noise_sensitivity(frame, truth: float | None = None, quantity: str = "natural_frequency",
+                           ylabel: str = "natural frequency (rad/s)"):
+    """Estimates against sensor-noise level, one line per estimator (median, min-max band).
+
+    ``frame`` is the output of :func:`pendulab.identification.noise_sensitivity`,
+    optionally with a ``sample_time`` column (one panel per sample time).
+    """
+    groups = [(None, frame)] if "sample_time" not in frame else list(frame.groupby("sample_time"))
+    fig, axes = figure(1, len(groups), figsize=(7.0, 3.6), sharey=True, squeeze=False)
+    colors = [COLORS["report"], COLORS["extra"], COLORS["model"]]
+    for ax, (sample_time, part) in zip(axes.flat, groups):
+        for color, (name, rows) in zip(colors, part.groupby("estimator", sort=False)):
+            stats = rows.groupby("noise_std")[quantity].agg(["median", "min", "max"])
+            x = np.rad2deg(stats.index.to_numpy())
+            ax.plot(x, stats["median"], "o-", color=color, label=name, ms=3)
+            ax.fill_between(x, stats["min"], stats["max"], color=color, alpha=0.2, lw=0)
+        if truth is not None:
+            ax.axhline(truth, color="0.3", ls=":", lw=1.0, label="noise-free value")
+        ax.set_xlabel("sensor noise std (deg)")
+        if sample_time is not None:
+            ax.set_title(f"Ts = {sample_time * 1000:g} ms")
+    axes.flat[0].set_ylabel(ylabel)
+    handles, labels = axes.flat[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="outside lower center", ncols=2)
+    return fig
+
+
+def plot_local_damping(frame, lines: dict | None = None):
+    """Damping ratio against swing amplitude (from :func:`pendulab.identification.local_damping`).
+
+    ``lines`` maps a label to a constant damping ratio drawn for comparison.
+    """
+    fig, ax = figure(figsize=(7.0, 3.4))
+    ax.plot(np.rad2deg(frame["amplitude"]), frame["damping_ratio"], "o", ms=3,
+            color=COLORS["measured"], label="recording, peak to peak")
+    styles = [COLORS["model"], COLORS["report"], COLORS["extra"]]
+    for color, (label, value) in zip(styles, (lines or {}).items()):
+        ax.axhline(value, color=color, ls="--", label=label)
+    ax.set_xscale("log")
+    ax.set_xlabel("swing amplitude (deg)")
+    ax.set_ylabel("damping ratio")
+    fig.legend(loc="outside lower center", ncols=3)
+    return fig

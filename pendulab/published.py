@@ -135,7 +135,7 @@ def relative_difference(ours: float | complex, theirs: float | complex) -> float
     return float(difference / scale)
 
 
-def _format(value: float | complex, digits: int = 4) -> str:
+def _format(value: float | complex, digits: int = 6) -> str:
     value = complex(value)
     if value.imag == 0:
         return f"{value.real:.{digits}g}"
@@ -149,17 +149,21 @@ def comparison_table(rows: list[tuple]) -> pd.DataFrame:
     Parameters
     ----------
     rows : list of tuples
-        ``(key, ours)`` or ``(key, ours, why)``. ``why`` is a one-sentence
-        explanation shown when the difference exceeds the value's tolerance.
-        A row whose difference exceeds the tolerance and has no ``why`` is
-        marked "differs: unexplained", so nothing is hidden.
+        ``(key, ours)``, ``(key, ours, why)`` or ``(key, ours, why, method)``.
+        ``why`` is a one-sentence explanation shown when the difference
+        exceeds the value's tolerance; a row whose difference exceeds the
+        tolerance and has no ``why`` is marked "differs: unexplained", so
+        nothing is hidden. ``method`` names how ours was obtained, when one
+        quantity is reproduced in more than one way.
 
     Returns
     -------
     pandas.DataFrame
-        Columns: quantity, section, published, reproduced, unit, difference (%), status.
+        Columns: quantity, section, published, reproduced, unit, difference (%),
+        status, and ``method`` if any row gives one.
     """
     records = []
+    with_method = any(len(row) > 3 for row in rows)
     for row in rows:
         key, ours = row[0], row[1]
         why = row[2] if len(row) > 2 else None
@@ -178,6 +182,8 @@ def comparison_table(rows: list[tuple]) -> pd.DataFrame:
             "difference (%)": round(100 * difference, 2),
             "status": status,
         })
+        if with_method:
+            records[-1]["method"] = row[3] if len(row) > 3 else ""
     return pd.DataFrame.from_records(records)
 
 

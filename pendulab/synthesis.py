@@ -26,7 +26,7 @@ them byte for byte (``python -m pendulab synthesize data/``).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -44,6 +44,7 @@ __all__ = [
     "Experiment",
     "REFERENCE_TRUTH",
     "REFERENCE_EXPERIMENTS",
+    "noiseless",
     "simulate_experiment",
     "synthesize",
     "write_reference_data",
@@ -120,12 +121,19 @@ class ImuTruth:
         Residual gyro bias after the start-up calibration (rad/s).
     filter_coefficient : float
         ``a`` of the complementary filter.
+    white_noise : float
+        Standard deviation of white noise added to the final angle (rad).
+    complementary_filter : bool
+        If False, the angle is the true angle plus ``white_noise`` only (an
+        idealized sensor, used by the tests to check estimators).
     """
 
     accelerometer_noise: float = 0.004
     gyro_noise: float = 0.001
     gyro_bias: float = 0.0
     filter_coefficient: float = 0.98
+    white_noise: float = 0.0
+    complementary_filter: bool = True
 
 
 @dataclass(frozen=True)
@@ -137,7 +145,8 @@ class PotentiometerTruth:
     noise : float
         Standard deviation (rad).
     resolution : float
-        One step of the 10-bit converter over 300 degrees of travel (rad).
+        One step of the 10-bit converter over 300 degrees of travel (rad);
+        0 for no quantization.
     """
 
     noise: float = 0.0015
@@ -197,6 +206,15 @@ class Experiment:
     delay: float = 0.0
     initial_angle: float = 0.0
     step_time: float = 1.0
+
+
+def noiseless(truth: TruthModel, **changes) -> TruthModel:
+    """The same truth with ideal sensors (no noise, no filter, no quantization).
+
+    Keyword arguments replace fields of the result, e.g. ``sample_time=0.005``.
+    """
+    return replace(truth, imu=ImuTruth(complementary_filter=False, white_noise=0.0),
+                   potentiometer=PotentiometerTruth(noise=0.0, resolution=0.0), **changes)
 
 
 def _step_experiments(kind: str, duration: float, delays: dict[str, float]) -> list[Experiment]:
@@ -259,6 +277,8 @@ def _imu_angle(truth: TruthModel, theta: np.ndarray, rate: np.ndarray, rng: np.r
     """Complementary-filter estimate of ``theta``; the first ``warm_up`` samples are dropped."""
     imu = truth.imu
     n = len(theta)
+    if not imu.complementary_filter:
+        return (theta + rng.normal(0.0, imu.white_noise, n))[warm_up:]
     accelerometer = theta + rng.normal(0.0, imu.accelerometer_noise, n)
     gyro = rate + imu.gyro_bias + rng.normal(0.0, imu.gyro_noise, n)
     a, dt = imu.filter_coefficient, truth.sample_time
@@ -267,12 +287,16 @@ def _imu_angle(truth: TruthModel, theta: np.ndarray, rate: np.ndarray, rng: np.r
     for k in range(n):
         value = a * (value + gyro[k] * dt) + (1.0 - a) * accelerometer[k]
         estimate[k] = value
+    if imu.white_noise > 0:
+        estimate = estimate + rng.normal(0.0, imu.white_noise, n)
     return estimate[warm_up:]
 
 
 def _potentiometer(truth: TruthModel, phi: np.ndarray, rng: np.random.Generator) -> np.ndarray:
     pot = truth.potentiometer
     noisy = phi + rng.normal(0.0, pot.noise, len(phi))
+    if pot.resolution <= 0:
+        return noisy
     return np.round(noisy / pot.resolution) * pot.resolution
 
 
