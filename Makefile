@@ -25,7 +25,7 @@ $(MATHJAX): package.json package-lock.json
 	touch $@
 
 test: $(STAMP)
-	MPLBACKEND=Agg $(BIN)/python -m pytest -n 2 --dist loadfile \
+	$(BIN)/python -m pytest -n 2 --dist loadfile \
 		--nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg
 
 book: $(STAMP) $(MATHJAX)
