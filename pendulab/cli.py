@@ -172,5 +172,17 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: {error}", file=sys.stderr)
         return 2
     except FloatingPointError as error:
-        print(f"error: numerical failure ({error}); check the input recordings", file=sys.stderr)
+        files = [str(f) for f in _input_files(args)]
+        print(f"error: {', '.join(files) or 'input'}: numerical failure ({error}); check the recordings",
+              file=sys.stderr)
         return 2
+
+
+def _input_files(args) -> list:
+    files = []
+    for name in ("file", "pendulum"):
+        if getattr(args, name, None):
+            files.append(getattr(args, name))
+    for name in ("files", "servo", "plant", "paths"):
+        files.extend(getattr(args, name, None) or [])
+    return files

@@ -18,6 +18,8 @@ interface can print it as it is.
 
 from __future__ import annotations
 
+import csv
+import io
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -31,7 +33,9 @@ __all__ = [
     "MissingFileError",
     "EmptyFileError",
     "ColumnError",
+    "MalformedFileError",
     "NonNumericError",
+    "NoResponseError",
     "MissingValueError",
     "TimeAxisError",
     "SamplingError",
@@ -43,6 +47,7 @@ __all__ = [
     "guess_kind",
     "find_step",
     "count_oscillations",
+    "require_response",
     "require_samples",
     "require_oscillation",
 ]
@@ -74,6 +79,10 @@ class ColumnError(RecordingError):
     """A required column is missing or misnamed."""
 
 
+class MalformedFileError(RecordingError):
+    """The file is not a readable CSV text table (encoding, ragged rows)."""
+
+
 class NonNumericError(RecordingError):
     """A cell could not be read as a number."""
 
@@ -100,6 +109,10 @@ class NoStepError(RecordingError):
 
 class NoOscillationError(RecordingError):
     """A free response does not oscillate."""
+
+
+class NoResponseError(RecordingError):
+    """The output does not respond to the step in ``u``."""
 
 
 @dataclass(frozen=True)
@@ -145,7 +158,7 @@ class Recording:
     ) -> "Recording":
         """Build and validate a recording from arrays, e.g. ``t=..., theta=...``."""
         frame = pd.DataFrame({k: np.asarray(v, dtype=float) for k, v in columns.items()})
-        return _validate_frame(frame, source, kind, header_lines=0)
+        return _validate_frame(frame, source, kind, line_numbers=None)
 
     def to_csv(self, path: str | Path) -> None:
         """Write the recording as CSV with a fixed float format (byte-reproducible)."""
@@ -197,10 +210,10 @@ def load_recording(path: str | Path, kind: str | None = None) -> Recording:
     Parameters
     ----------
     path : str or pathlib.Path
-        CSV file with a header row.
+        CSV file (UTF-8) with a header row.
     kind : {"pendulum", "servo", "plant"}, optional
         Which columns are required. If omitted, the kind is guessed from
-        the header and at least a ``t`` column is required.
+        the header; a header that matches no kind is an error.
 
     Returns
     -------
@@ -210,6 +223,8 @@ def load_recording(path: str | Path, kind: str | None = None) -> Recording:
     ------
     RecordingError
         One of its subclasses, with a one-line message naming the file.
+        Line numbers in messages are the file's own (the header is line 1
+        if the file starts with it).
     """
     path = Path(path)
     if kind is not None and kind not in COLUMNS:
@@ -218,33 +233,53 @@ def load_recording(path: str | Path, kind: str | None = None) -> Recording:
         raise MissingFileError(f"{path}: file not found")
     if path.is_dir():
         raise MissingFileError(f"{path}: is a folder, not a CSV file")
-    text = path.read_text(encoding="utf-8", errors="replace")
-    if not text.strip():
-        raise EmptyFileError(f"{path}: file is empty")
+    raw = path.read_bytes()
     try:
-        frame = pd.read_csv(path, dtype=str, keep_default_na=False, skipinitialspace=True)
+        text = raw.decode("utf-8-sig")
+    except UnicodeDecodeError as error:
+        line = raw[: error.start].count(b"\n") + 1
+        raise MalformedFileError(f"{path}: line {line}: not UTF-8 text (is it a CSV file?)") from None
+    if "\x00" in text:
+        raise MalformedFileError(f"{path}: contains NUL bytes; not a CSV text file")
+    lines = text.splitlines()
+    content = [number for number, line in enumerate(lines, start=1) if line.strip()]
+    if not content:
+        raise EmptyFileError(f"{path}: file is empty")
+    header = next(csv.reader([lines[content[0] - 1]]))
+    names = [name.strip() for name in header]
+    duplicates = sorted({name for name in names if names.count(name) > 1})
+    if duplicates:
+        raise ColumnError(f"{path}: line {content[0]}: duplicate column name(s) {', '.join(duplicates)}")
+    try:
+        frame = pd.read_csv(io.StringIO(text), dtype=str, keep_default_na=False, skipinitialspace=True)
     except pd.errors.EmptyDataError:
         raise EmptyFileError(f"{path}: file is empty") from None
     except pd.errors.ParserError as error:
         first = str(error).strip().splitlines()[0]
-        raise NonNumericError(f"{path}: not a valid CSV table ({first})") from None
+        raise MalformedFileError(f"{path}: not a valid CSV table ({first})") from None
     frame.columns = [str(c).strip() for c in frame.columns]
     if len(frame) == 0:
         raise EmptyFileError(f"{path}: header but no data rows")
-    return _validate_frame(frame, str(path), kind, header_lines=1)
+    line_numbers = np.array(content[1:1 + len(frame)]) if len(content) > len(frame) else None
+    return _validate_frame(frame, str(path), kind, line_numbers)
 
 
 def _validate_frame(
-    frame: pd.DataFrame, source: str, kind: str | None, header_lines: int
+    frame: pd.DataFrame, source: str, kind: str | None, line_numbers: np.ndarray | None
 ) -> Recording:
     """Check columns, numbers and the time axis; return a :class:`Recording`."""
     if kind is None:
         kind = guess_kind(frame.columns)
-    required = COLUMNS[kind] if kind else ("t",)
+        if kind is None:
+            # Report against the kind the header is closest to (case-insensitively).
+            lower = {str(c).lower() for c in frame.columns}
+            closest = max(COLUMNS, key=lambda k: (sum(c in lower for c in COLUMNS[k]), -len(COLUMNS[k])))
+            _check_columns(frame, COLUMNS[closest], source, closest)
+    required = COLUMNS[kind]
     _check_columns(frame, required, source, kind)
 
     def where(i: int) -> str:
-        return f"line {i + 1 + header_lines}" if header_lines else f"row {i}"
+        return f"line {line_numbers[i]}" if line_numbers is not None else f"row {i}"
 
     numeric = {}
     for column in frame.columns:
@@ -358,40 +393,76 @@ def find_step(recording: Recording, column: str = "u") -> StepEvent:
 def count_oscillations(signal: np.ndarray) -> int:
     """Count sign changes of ``signal`` about its final value, ignoring noise.
 
-    A hysteresis of 10 % of the largest excursion keeps sensor noise near the
-    zero line from counting as crossings.
+    A hysteresis band of 10 % of the largest excursion keeps sensor noise near
+    the rest value from counting as crossings.
     """
+    return len(_crossing_indices(signal))
+
+
+def _crossing_indices(signal: np.ndarray) -> np.ndarray:
+    """Indices where ``signal`` (rest value removed) changes sign, with hysteresis."""
     x = np.asarray(signal, dtype=float)
     tail = x[-max(1, len(x) // 10):]
     x = x - float(np.median(tail))
     band = 0.1 * float(np.max(np.abs(x)))
     if band == 0.0:
-        return 0
-    state = 0
-    changes = 0
-    for value in x[np.abs(x) > band]:
-        sign = 1 if value > 0 else -1
-        if state and sign != state:
-            changes += 1
-        state = sign
-    return changes
+        return np.zeros(0, dtype=int)
+    outside = np.flatnonzero(np.abs(x) > band)
+    signs = np.sign(x[outside])
+    changes = np.flatnonzero(signs[1:] != signs[:-1]) + 1
+    return outside[changes]
 
 
-def require_oscillation(recording: Recording, column: str = "theta", minimum_crossings: int = 4) -> None:
-    """Raise :class:`NoOscillationError` unless ``column`` crosses its rest value often enough."""
-    crossings = count_oscillations(recording[column])
-    if crossings < minimum_crossings:
+def require_oscillation(recording: Recording, column: str = "theta", minimum_crossings: int = 4,
+                        maximum_irregularity: float = 0.3) -> None:
+    """Raise :class:`NoOscillationError` unless ``column`` oscillates.
+
+    It must cross its rest value at least ``minimum_crossings`` times, at
+    regular intervals: the coefficient of variation of the first ten
+    intervals between crossings must not exceed ``maximum_irregularity``. Sensor noise on a
+    pendulum at rest crosses often but irregularly; a free response crosses
+    every half period.
+    """
+    crossings = _crossing_indices(recording[column])
+    if len(crossings) < minimum_crossings:
         raise NoOscillationError(
             f"{recording.source}: column '{column}': no oscillation found "
-            f"({crossings} crossings of the rest value; a free response needs at least {minimum_crossings})"
+            f"({len(crossings)} crossings of the rest value; a free response needs at least {minimum_crossings})"
+        )
+    # The first crossings: late ones, near the band, may skip a half period.
+    intervals = np.diff(crossings[:11])
+    irregularity = float(np.std(intervals) / np.mean(intervals))
+    if irregularity > maximum_irregularity:
+        raise NoOscillationError(
+            f"{recording.source}: column '{column}': no oscillation found ({len(crossings)} crossings of the "
+            f"rest value at irregular intervals, coefficient of variation {irregularity:.2f}; is it only noise?)"
         )
 
 
-def sampling_summary(recording: Recording) -> str:
-    """One line describing a valid recording."""
+def sampling_summary(recording: Recording, short: bool = False) -> str:
+    """One line describing a valid recording (``short``: file name only, not its folder)."""
     t = recording.t
     return (
-        f"{recording.source}: {recording.kind or 'recording'} with {len(recording)} samples, "
+        f"{recording.name if short else recording.source}: {recording.kind or 'recording'} with {len(recording)} samples, "
         f"Ts = {recording.sample_time:g} s, {t[0]:g} to {t[-1]:g} s, columns {', '.join(recording.frame.columns)}"
     )
 
+
+
+def require_response(recording: Recording, column: str, step: StepEvent) -> None:
+    """Raise :class:`NoResponseError` unless ``column`` moves after the step.
+
+    The output must leave its pre-step level by more than six times the
+    pre-step noise (and by more than 1e-6 rad) somewhere after the step.
+    """
+    y = recording[column]
+    before = y[: step.index]
+    rest = float(np.mean(before))
+    spread = float(np.std(before)) if len(before) > 1 else 0.0
+    change = float(np.max(np.abs(y[step.index:] - rest)))
+    threshold = max(6.0 * spread, 1e-6)
+    if change <= threshold:
+        raise NoResponseError(
+            f"{recording.source}: column '{column}' does not respond to the step in 'u' at {step.time:g} s "
+            f"(largest change {change:.3g} rad, pre-step noise {spread:.3g} rad)"
+        )

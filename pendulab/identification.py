@@ -24,6 +24,7 @@ from .data import (
     StepEvent,
     find_step,
     require_oscillation,
+    require_response,
     require_samples,
 )
 from .delay import delayed_step_response
@@ -204,11 +205,11 @@ def _initial_frequency(t: np.ndarray, x: np.ndarray) -> tuple[float, float]:
     omega_d = 2 * np.pi * frequency[int(np.argmax(spectrum))]
     # Envelope: peak magnitude in each half period, fitted in log scale.
     half = max(2, int(round(np.pi / omega_d / dt)))
-    chunks = [np.abs(x[i:i + half]) for i in range(0, len(x) - half, half)]
-    peaks = np.array([c.max() for c in chunks])
-    times = np.array([t[i] for i in range(0, len(x) - half, half)])
-    keep = peaks > 0.2 * peaks.max()
+    starts = range(0, max(0, len(x) - half), half)
+    peaks = np.array([np.abs(x[i:i + half]).max() for i in starts])
+    times = np.array([t[i] for i in starts])
     sigma = 0.1
+    keep = peaks > 0.2 * peaks.max() if len(peaks) else np.zeros(0, bool)
     if keep.sum() >= 3:
         slope = np.polyfit(times[keep] - t[0], np.log(peaks[keep]), 1)[0]
         sigma = max(-slope, 1e-4)
@@ -685,6 +686,7 @@ class ServoIdentification:
 def _step_signals(recording: Recording, output: str) -> tuple[StepEvent, np.ndarray, np.ndarray]:
     step = find_step(recording, "u")
     require_samples(recording, step.index + MIN_STEP_SAMPLES, "a step-response fit (30 samples after the step)")
+    require_response(recording, output, step)
     return step, recording.t, recording[output]
 
 
@@ -712,8 +714,9 @@ def fit_free_servo(recording: Recording, delay: float = 0.0) -> FreeServoFit:
         return delayed_step_response(servo_tf(gain, beta, alpha), t, step.time, step.amplitude, delay)
 
     start = [critical.dc_gain * omega0**2, 2 * omega0, omega0**2]
+    # The gain may be negative (a potentiometer wired the other way); beta and alpha may not.
     solution = least_squares(lambda p: model(p) - target, start, x_scale="jac",
-                             bounds=([0, 0, 0], [np.inf, np.inf, np.inf]))
+                             bounds=([-np.inf, 0, 0], [np.inf, np.inf, np.inf]))
     gain, beta, alpha = solution.x
     return FreeServoFit(gain=float(gain), beta=float(beta), alpha=float(alpha),
                         rms_error=float(np.sqrt(np.mean(solution.fun**2))))
@@ -789,7 +792,8 @@ def fit_settling_time_rule(recording: Recording, band: float = 0.02) -> Settling
     """The report's rule: ``p = -4 / t_s`` from the 2 % settling time of the step (§2.3.1)."""
     step, t, phi = _step_signals(recording, "phi")
     target = phi - _rest_level(phi, step)
-    ts = settling_time(t, target, step, band)
+    # A response already inside the band at the first sample settles within one sample.
+    ts = max(settling_time(t, target, step, band), recording.sample_time)
     final = float(np.mean(target[-max(3, (len(target) - step.index) // 5):]))
     return SettlingTimeFit(settling_time=ts, dc_gain=final / step.amplitude,
                            pole=-4.0 / ts, pole_exact=-CRITICAL_SETTLING_CONSTANT / ts)

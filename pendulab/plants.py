@@ -162,8 +162,9 @@ def pendulum_linearization() -> dict:
     -------
     dict
         ``"nonlinear"`` and ``"linear"`` (sympy equations), ``"A"``, ``"B"``
-        (state matrices for ``x = [theta, theta']``) and ``"transfer_function"``
-        (``Theta(s)/Tau(s)``).
+        (state matrices for ``x = [theta, theta']``), ``"state_equation"``
+        (``x' = A x + B tau``, unevaluated for display) and
+        ``"transfer_function"`` (the equation ``Theta(s)/Tau(s) = ...``).
     """
     import sympy as sp
 
@@ -183,6 +184,12 @@ def pendulum_linearization() -> dict:
     laplace = linear.lhs.subs({theta.diff(t, 2): s**2 * Theta, theta.diff(t): s * Theta}).subs(theta, Theta)
     transfer = sp.solve(sp.Eq(laplace, Tau), Theta)[0] / Tau
     # Written as the report does: (1/(m l^2)) / (s^2 + b/(m l^2) s + g/l).
-    transfer = (1 / inertia) / sp.expand(sp.cancel(1 / (transfer * inertia)))
-    return {"nonlinear": nonlinear, "linear": linear, "A": sp.simplify(A), "B": B,
-            "transfer_function": transfer}
+    denominator = sp.expand(sp.cancel(1 / (transfer * inertia)))
+    assert sp.simplify(transfer - 1 / (inertia * denominator)) == 0
+    transfer = sp.UnevaluatedExpr(1 / inertia) / denominator
+    x_vector = sp.Matrix([theta, theta.diff(t)])
+    state_equation = sp.Eq(x_vector.diff(t), sp.MatAdd(sp.MatMul(A, x_vector, evaluate=False),
+                                                        sp.MatMul(B, sp.Matrix([tau]), evaluate=False),
+                                                        evaluate=False), evaluate=False)
+    return {"nonlinear": nonlinear, "linear": linear, "A": A, "B": B, "state_equation": state_equation,
+            "transfer_function": sp.Eq(sp.Symbol(r"\frac{\Theta(s)}{T_{ext}(s)}"), transfer, evaluate=False)}

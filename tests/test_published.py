@@ -1,0 +1,214 @@
+"""Published numbers, the comparison table and the report's internal consistency.
+
+Expected values are recomputed here by hand formulas from the printed
+numbers, never by calling the function under test a second way.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from pendulab import published
+from pendulab.published import (
+    LAB_REPORT,
+    THESIS,
+    VALUES,
+    comparison_table,
+    consistency_checks,
+    consistency_table,
+    get,
+    lab_report_state_space,
+    lab_report_transfer_function,
+    relative_difference,
+)
+
+
+def value(key):
+    return get(key).value
+
+
+def check(key):
+    matches = [c for c in consistency_checks() if c.key == key]
+    assert len(matches) == 1, key
+    return matches[0]
+
+
+# --------------------------------------------------------------------------- registry
+def test_keys_are_unique_and_entries_well_formed():
+    assert len(VALUES) == len(published._ENTRIES)  # no key defined twice (the dict would hide it)
+    for key, entry in VALUES.items():
+        assert entry.key == key
+        assert entry.document in (LAB_REPORT, THESIS)
+        assert entry.section.startswith("§")
+        assert 0 < entry.tolerance < 1
+        assert entry.description
+
+
+def test_get_unknown_key_names_it():
+    with pytest.raises(KeyError, match="servo.nonexistent"):
+        get("servo.nonexistent")
+
+
+def test_a_few_values_as_printed():
+    assert value("servo.pole") == -14.6789
+    assert value("servo.gain") == 240.9646
+    assert value("pendulum.discrete_pole") == 0.9951 + 0.0785j
+
+
+# --------------------------------------------------------------------------- relative difference
+def test_relative_difference_basics():
+    assert relative_difference(1.1, 1.0) == pytest.approx(0.1)
+    assert relative_difference(0.9, 1.0) == pytest.approx(0.1)
+    assert relative_difference(-1.1, -1.0) == pytest.approx(0.1)
+    assert relative_difference(2.0, 2.0) == 0.0
+    assert relative_difference(1 + 1j, 1.0) == pytest.approx(1.0)
+    assert relative_difference(3 + 4j, 5j) == pytest.approx(abs(3 - 1j) / 5)
+    assert relative_difference(0.0, 0.0) == 0.0
+    assert relative_difference(1e-9, 0.0) == math.inf
+
+
+# --------------------------------------------------------------------------- comparison table
+def test_comparison_table_statuses():
+    c1 = get("pendulum.ar_c1")
+    pole = get("servo.pole")
+    rows = [
+        ("pendulum.ar_c1", c1.value * (1 + 0.5 * c1.tolerance)),  # within tolerance
+        ("pendulum.ar_c1", c1.value * (1 + 2.0 * c1.tolerance), "noise biases least squares"),
+        ("servo.pole", pole.value * (1 + 3.0 * pole.tolerance)),  # outside, no reason given
+        ("servo.pole", pole.value, "a reason that is not needed"),
+    ]
+    table = comparison_table(rows)
+    assert list(table["status"]) == [
+        "reproduced",
+        "differs: noise biases least squares",
+        "differs: unexplained",
+        "reproduced",
+    ]
+    expected_percent = [50 * c1.tolerance, 200 * c1.tolerance, 300 * pole.tolerance, 0.0]
+    np.testing.assert_allclose(table["difference (%)"], expected_percent, atol=0.006)
+    assert list(table["section"]) == ["§2.2.1", "§2.2.1", "§2.3.1", "§2.3.1"]
+    assert list(table["quantity"])[2] == pole.description
+    assert set(table.columns) >= {"quantity", "section", "published", "reproduced", "unit",
+                                  "difference (%)", "status"}
+
+
+def test_comparison_table_complex_value():
+    table = comparison_table([("pendulum.discrete_pole", 0.9951 + 0.0786j),
+                              ("pendulum.discrete_pole", 0.95 + 0.0785j)])
+    # |0.0001j| / |0.9951 + 0.0785j| = 1e-4 / 0.99819 is within 1 %; 0.0451 / 0.99819 is not.
+    assert list(table["status"]) == ["reproduced", "differs: unexplained"]
+    assert "j" in table["published"][0]
+
+
+def test_comparison_table_unknown_key():
+    with pytest.raises(KeyError):
+        comparison_table([("no.such.key", 1.0)])
+
+
+# --------------------------------------------------------------------------- consistency
+def test_servo_pole_does_not_follow_from_settling_time():
+    ts = value("servo.settling_time")
+    c = check("servo.pole")
+    assert c.recomputed == pytest.approx(-4.0 / 1.3025, rel=1e-12)
+    assert round(c.recomputed, 3) == -3.071
+    assert not c.consistent
+    assert "-3.071" in c.finding
+    # The printed pole would need t_s = 4 / 14.6789 = 0.2725 s.
+    assert f"{4 / 14.6789:.4f}" in c.finding
+    assert ts == 1.3025
+
+
+def test_state_space_servo_poles_are_real_and_distinct():
+    A = np.asarray(lab_report_state_space().A, float)
+    eigenvalues = np.linalg.eigvals(A)
+    # A is block upper triangular: the servo block is rows/columns 3-4,
+    # s^2 - A44 s - A43 = 0 with the printed A43 = -272.0799, A44 = -38.9897.
+    a43, a44 = value("ss.A43"), value("ss.A44")
+    disc = a44**2 + 4 * a43
+    assert disc > 0  # real and distinct
+    servo = np.array([(a44 + np.sqrt(disc)) / 2, (a44 - np.sqrt(disc)) / 2])
+    assert servo[0] == pytest.approx(-9.10, abs=0.01)
+    assert servo[1] == pytest.approx(-29.89, abs=0.01)
+    real = np.sort(eigenvalues[np.abs(eigenvalues.imag) < 1e-9].real)
+    np.testing.assert_allclose(real, np.sort(servo), rtol=1e-9)
+    # None of them is the double pole p = -14.6789 of §2.3.1.
+    assert np.min(np.abs(eigenvalues - value("servo.pole"))) > 5.0
+    # The pendulum pair comes from row 2 (s^2 - A22 s - A21).
+    pair = eigenvalues[np.abs(eigenvalues.imag) > 1e-9]
+    assert abs(pair[0]) ** 2 == pytest.approx(-value("ss.A21"), rel=1e-9)
+    assert check("ss.A43").consistent is False
+    assert check("ss.A44").consistent is False
+    assert check("ss.A43").recomputed == pytest.approx(-(14.6789**2), rel=1e-12)
+    assert check("ss.A44").recomputed == pytest.approx(2 * -14.6789, rel=1e-12)
+
+
+def test_ar_coefficients_give_the_printed_discrete_pole():
+    c1, c2 = value("pendulum.ar_c1"), value("pendulum.ar_c2")
+    assert (c1, c2) == (1.9902, -0.9964)
+    # Roots of z^2 - c1 z - c2 = 0: z = c1/2 +/- j sqrt(-c2 - c1^2/4).
+    z = complex(c1 / 2, math.sqrt(-c2 - c1**2 / 4))
+    printed = value("pendulum.discrete_pole")
+    assert round(z.real, 4) == printed.real
+    # c1 and c2 are printed with 4 decimals; over that rounding box the imaginary part
+    # ranges over [lo, hi], and the printed 0.0785 (itself +/- 5e-5) must overlap it.
+    corners = [math.sqrt(-(c2 + d2) - (c1 + d1) ** 2 / 4) for d1 in (-5e-5, 5e-5) for d2 in (-5e-5, 5e-5)]
+    assert min(corners) - 5e-5 <= printed.imag <= max(corners) + 5e-5
+    c = check("pendulum.discrete_pole")
+    assert complex(c.recomputed) == pytest.approx(z, abs=1e-12)
+    assert c.consistent
+
+
+def test_pendulum_pole_checks():
+    c1, c2, ts = 1.9902, -0.9964, 0.01
+    z = complex(c1 / 2, math.sqrt(-c2 - c1**2 / 4))
+    assert check("pendulum.pole_imag").recomputed == pytest.approx(math.atan2(z.imag, z.real) / ts, rel=1e-12)
+    assert check("pendulum.pole_real").recomputed == pytest.approx(math.log(-c2) / (2 * ts), rel=1e-12)
+    # -0.18032 vs printed -0.1792 is 0.6 %, inside what the 4-decimal rounding of b allows (1.4 %).
+    assert check("pendulum.pole_real").consistent
+    assert check("pendulum.a1").recomputed == pytest.approx(2 * 0.1792)
+    assert check("pendulum.a0").recomputed == pytest.approx(0.1792**2 + 7.8748**2)
+
+
+def test_numerator_and_b_agree():
+    K = -222.15 / 240.9646
+    c = check("ss.B2")
+    assert c.recomputed == pytest.approx(K * 240.9646)
+    assert c.consistent
+    assert check("ss.A23").recomputed == pytest.approx(-K * 272.0799)
+    assert not check("ss.A23").consistent
+
+
+def test_consistency_checks_section_filter():
+    servo = consistency_checks("§2.3")
+    assert servo and all(c.key.startswith("servo.") for c in servo)
+    ss = consistency_checks("§2.4.2")
+    assert ss and all(c.key.startswith("ss.") for c in ss)
+    assert len(consistency_checks()) == len(consistency_checks("§"))
+
+
+def test_consistency_table_status():
+    table = consistency_table()
+    checks = consistency_checks()
+    assert len(table) == len(checks)
+    for status, c in zip(table["status"], checks):
+        if c.consistent:
+            assert status == "consistent"
+        else:
+            assert status == f"inconsistent: {c.finding}"
+
+
+def test_lab_report_transfer_function():
+    G = lab_report_transfer_function()
+    poles = G.poles()
+    p = value("servo.pole")
+    assert np.sum(np.abs(poles - p) < 1e-4) == 2
+    sigma = value("pendulum.a1") / 2
+    wd = math.sqrt(value("pendulum.a0") - sigma**2)
+    assert np.min(np.abs(poles - complex(-sigma, wd))) < 1e-9
+    np.testing.assert_allclose(G.zeros(), [0, 0], atol=1e-12)
+    s = 2j
+    expected = -222.15 * s**2 / ((s - p) ** 2 * (s**2 + 0.3585 * s + 62.04))
+    assert complex(G(s)) == pytest.approx(expected, rel=1e-12)
