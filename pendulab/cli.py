@@ -171,6 +171,10 @@ def main(argv: list[str] | None = None) -> int:
     except RecordingError as error:
         print(f"error: {error}", file=sys.stderr)
         return 2
+    except BrokenPipeError:
+        # The reader went away (e.g. `| head`): not an error of ours.
+        sys.stdout = None
+        return 0
     except FloatingPointError as error:
         files = [str(f) for f in _input_files(args)]
         print(f"error: {', '.join(files) or 'input'}: numerical failure ({error}); check the recordings",
