@@ -545,14 +545,11 @@ class FreeServoFit:
         return float(100 * np.exp(-np.pi * zeta / np.sqrt(1 - zeta**2)))
 
 
-@dataclass(frozen=True)
-class CriticalServoFit:
-    """``gamma / (s - p)^2`` with dead time ``delay``, fitted by least squares."""
+class _CriticallyDamped:
+    """Shared by fits that end in ``gamma / (s - p)^2``; needs ``pole`` and ``dc_gain``."""
 
     pole: float
     dc_gain: float
-    delay: float
-    rms_error: float
 
     @property
     def gain(self) -> float:
@@ -561,11 +558,22 @@ class CriticalServoFit:
 
     @property
     def model(self) -> ct.TransferFunction:
+        """``gamma / (s - p)^2``."""
         return critically_damped_servo_tf(self.gain, self.pole)
 
 
 @dataclass(frozen=True)
-class SettlingTimeFit:
+class CriticalServoFit(_CriticallyDamped):
+    """``gamma / (s - p)^2`` with dead time ``delay``, fitted by least squares."""
+
+    pole: float
+    dc_gain: float
+    delay: float
+    rms_error: float
+
+
+@dataclass(frozen=True)
+class SettlingTimeFit(_CriticallyDamped):
     """The report's rule: a critically damped pole from the settling time.
 
     ``pole = -4 / settling_time`` (the report's rule, which holds for the
@@ -578,14 +586,6 @@ class SettlingTimeFit:
     dc_gain: float
     pole: float
     pole_exact: float
-
-    @property
-    def gain(self) -> float:
-        return self.dc_gain * self.pole**2
-
-    @property
-    def model(self) -> ct.TransferFunction:
-        return critically_damped_servo_tf(self.gain, self.pole)
 
 
 @dataclass(frozen=True)
