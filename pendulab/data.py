@@ -9,6 +9,7 @@ kind       columns                meaning
 pendulum   ``t, theta``           free response of the pendulum (s, rad)
 servo      ``t, u, phi``          servo step: command and arm angle (s, rad)
 plant      ``t, u, theta``        full-plant step: command and pendulum angle
+loop       ``t, r, u, theta``     closed loop: reference, command, angle
 ========== ====================== ==========================================
 
 Every check raises a subclass of :class:`RecordingError` whose message is a
@@ -57,6 +58,7 @@ COLUMNS: dict[str, tuple[str, ...]] = {
     "pendulum": ("t", "theta"),
     "servo": ("t", "u", "phi"),
     "plant": ("t", "u", "theta"),
+    "loop": ("t", "r", "u", "theta"),
 }
 
 #: Relative tolerance on the sampling interval before sampling counts as non-uniform.
@@ -198,7 +200,7 @@ def write_csv(frame: pd.DataFrame, path: str | Path) -> None:
 def guess_kind(columns) -> str | None:
     """Return the kind whose columns are all present, most specific first."""
     names = set(columns)
-    for kind in ("servo", "plant", "pendulum"):
+    for kind in ("servo", "loop", "plant", "pendulum"):
         if set(COLUMNS[kind]) <= names:
             return kind
     return None

@@ -13,7 +13,10 @@ import control as ct
 import numpy as np
 from scipy.linalg import expm
 
-__all__ = ["delayed_step_response"]
+__all__ = [
+    "delayed_step_response", "pade", "pade_phase_error", "pade_validity_frequency",
+    "crossover_limit", "design_delay", "delay_samples",
+]
 
 
 def _step_increment(A: np.ndarray, B: np.ndarray, duration: float) -> tuple[np.ndarray, np.ndarray]:
@@ -84,3 +87,82 @@ def delayed_step_response(
         state = transition @ state + increment
     y[first:] = amplitude * (outputs + D)
     return y
+
+
+def pade(delay: float, order: int) -> ct.TransferFunction:
+    """Padé approximation of ``e^{-s delay}`` of the given order, as a transfer function.
+
+    Wraps :func:`control.pade`, which returns ``(num, den)``.
+    """
+    if delay < 0:
+        raise ValueError(f"delay must be non-negative, got {delay:g} s")
+    if order < 1:
+        raise ValueError(f"order must be at least 1, got {order}")
+    num, den = ct.pade(delay, order)
+    return ct.tf(num, den, name=f"pade{order}")
+
+
+def pade_phase_error(delay: float, order: int, frequencies: np.ndarray) -> np.ndarray:
+    """Phase of the Padé approximation minus the exact phase ``-w delay`` (rad), unwrapped."""
+    w = np.asarray(frequencies, dtype=float)
+    approximation = pade(delay, order)
+    phase = np.unwrap(np.angle(approximation(1j * w)))
+    return phase - (-w * delay)
+
+
+def pade_validity_frequency(delay: float, order: int, tolerance_deg: float = 5.0) -> float:
+    """Largest frequency (rad/s) below which the Padé phase is within ``tolerance_deg`` of ``-w delay``.
+
+    The phase error of a Padé approximation grows monotonically from zero, so
+    the answer is the first crossing of the tolerance, found by bisection on
+    a logarithmic grid.
+    """
+    from scipy.optimize import brentq
+
+    if delay <= 0:
+        return float("inf")
+    tolerance = np.deg2rad(tolerance_deg)
+    w = np.logspace(-3, 4, 4000) / delay
+    error = np.abs(pade_phase_error(delay, order, w))
+    above = np.flatnonzero(error > tolerance)
+    if len(above) == 0:
+        return float("inf")
+    i = above[0]
+    if i == 0:
+        return float(w[0])
+
+    def excess(frequency):
+        grid = np.linspace(0.0, frequency, 200)
+        return float(np.abs(pade_phase_error(delay, order, grid))[-1] - tolerance)
+
+    return float(brentq(excess, w[i - 1], w[i], xtol=1e-10 * w[i]))
+
+
+def crossover_limit(delay: float, phase_budget_deg: float = 30.0) -> float:
+    """Largest crossover frequency (rad/s) at which the delay costs at most ``phase_budget_deg``.
+
+    The delay's phase is ``-w delay``, so ``w_max = budget / delay``; the
+    report's rule (at most 30 degrees, for a 60-degree phase margin) with
+    0.065 s gives 8.06 rad/s.
+    """
+    if delay <= 0:
+        raise ValueError(f"delay must be positive, got {delay:g} s")
+    return float(np.deg2rad(phase_budget_deg) / delay)
+
+
+def design_delay(dead_time: float, sample_time: float) -> float:
+    """Delay to design for: the dead time plus half a sample (s).
+
+    A zero-order hold delays the signal it reconstructs by ``Ts/2`` on
+    average, so a sampled controller adds half a sample to the plant's dead
+    time (report §3.1: 0.06 + 0.005 = 0.065 s).
+    """
+    return float(dead_time + sample_time / 2.0)
+
+
+def delay_samples(delay: float, sample_time: float) -> int:
+    """Whole samples of dead time, ``round(delay / Ts)``; raises if ``delay`` is not a multiple."""
+    n = int(round(delay / sample_time))
+    if abs(n * sample_time - delay) > 1e-9 * max(1.0, delay):
+        raise ValueError(f"a dead time of {delay:g} s is not a whole number of {sample_time:g} s samples")
+    return n

@@ -33,6 +33,7 @@ import numpy as np
 import pandas as pd
 from scipy.integrate import solve_ivp
 
+from .controllers import PID
 from .data import write_csv
 
 __all__ = [
@@ -46,6 +47,9 @@ __all__ = [
     "REFERENCE_EXPERIMENTS",
     "noiseless",
     "simulate_experiment",
+    "LoopExperiment",
+    "REFERENCE_LOOP_EXPERIMENTS",
+    "simulate_loop_experiment",
     "synthesize",
     "write_reference_data",
 ]
@@ -337,11 +341,121 @@ def simulate_experiment(truth: TruthModel, experiment: Experiment, seed: int | N
     return pd.DataFrame({"t": t, "u": u, "theta": _imu_angle(truth, theta, rate, rng, warm_up)})
 
 
+@dataclass(frozen=True)
+class LoopExperiment:
+    """A closed-loop recording: the rig under a sampled controller, tapped once.
+
+    Attributes
+    ----------
+    name : str
+        File stem.
+    controller : PID
+        The continuous design, discretized by ``method`` on the rig.
+    method : {"backward_diff", "tustin", "zoh"}
+    duration : float
+        Length (s).
+    delay : float
+        Servo dead time in this experiment (s).
+    kick_time : float
+        When the pendulum is tapped (s).
+    kick_rate : float
+        Angular velocity the tap gives the pendulum (rad/s).
+    reference : float
+        Constant reference angle (rad).
+    """
+
+    name: str
+    controller: PID
+    method: str
+    duration: float = 6.0
+    delay: float = 0.06
+    kick_time: float = 1.0
+    kick_rate: float = 1.0
+    reference: float = 0.0
+    kind: str = "loop"
+
+
+#: The closed-loop recordings in ``data/``: the report's P tap (Fig. 12) and PD taps (Fig. 16).
+REFERENCE_LOOP_EXPERIMENTS: list[LoopExperiment] = [
+    LoopExperiment("loop_p_tap", PID(kp=-0.4), "backward_diff", delay=0.055),
+    LoopExperiment("loop_pd_backward_tap", PID(kp=-0.4, kd=-0.01), "backward_diff", delay=0.06),
+    LoopExperiment("loop_pd_tustin_tap", PID(kp=-0.4, kd=-0.01), "tustin", delay=0.05),
+]
+
+
+def simulate_loop_experiment(truth: TruthModel, experiment: LoopExperiment, seed: int | None = None) -> pd.DataFrame:
+    """Synthesize a closed-loop recording with the nonlinear truth model.
+
+    Every sample the IMU estimate is formed from the truth state, the
+    controller's difference equations compute a command, and the command
+    reaches the servo ``experiment.delay`` seconds later (exactly, not rounded
+    to samples). Between samples the truth model is integrated with the
+    servo's command held constant.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``t, r, u, theta``: reference, the command as the controller
+        logs it (before the dead time), and the IMU angle (rad).
+    """
+    rng = np.random.default_rng(truth.seed if seed is None else seed)
+    dt = truth.sample_time
+    n = int(round(experiment.duration / dt))
+    t = np.arange(n) * dt
+    controller = experiment.controller.implementation(dt, experiment.method)
+    whole, fraction = divmod(experiment.delay, dt)
+    whole = int(round(whole)) if not np.isclose(fraction, dt) else int(round(whole)) + 1
+    fraction = max(0.0, experiment.delay - whole * dt)
+    imu = truth.imu
+    a = imu.filter_coefficient
+    # Settle the filter with the pendulum at rest for 2 s.
+    estimate = 0.0
+    for _ in range(int(round(2.0 / dt))):
+        accel = rng.normal(0.0, imu.accelerometer_noise)
+        gyro = imu.gyro_bias + rng.normal(0.0, imu.gyro_noise)
+        estimate = a * (estimate + gyro * dt) + (1 - a) * accel
+    x = np.zeros(4)
+    commands = np.zeros(n)
+    measured = np.zeros(n)
+    kick_index = int(round(experiment.kick_time / dt))
+
+    def applied(j: int) -> float:
+        return commands[j] if j >= 0 else 0.0
+
+    def advance(state, start, stop, command):
+        if stop <= start:
+            return state
+        # The elastic band acts by direction of motion: towards the commanded angle.
+        direction = np.sign(command - state[2]) or 1.0
+        omega, dc_gain = truth.servo.parameters(direction)
+        rhs = _dynamics(truth, omega, dc_gain, command)
+        solution = solve_ivp(rhs, (start, stop), state, method="DOP853", rtol=1e-9, atol=1e-11)
+        return solution.y[:, -1]
+
+    for k in range(n):
+        if k == kick_index:
+            x = x + np.array([0.0, experiment.kick_rate, 0.0, 0.0])
+        accel = x[0] + rng.normal(0.0, imu.accelerometer_noise)
+        gyro = x[1] + imu.gyro_bias + rng.normal(0.0, imu.gyro_noise)
+        estimate = a * (estimate + gyro * dt) + (1 - a) * accel
+        measured[k] = estimate
+        commands[k] = controller.update(experiment.reference - estimate)
+        # During [k dt, (k+1) dt] the servo sees command k - whole - 1 until k dt + fraction, then k - whole.
+        switch = t[k] + fraction
+        x = advance(x, t[k], switch, applied(k - whole - 1))
+        x = advance(x, switch, t[k] + dt, applied(k - whole))
+    return pd.DataFrame({"t": t, "r": np.full(n, experiment.reference), "u": commands, "theta": measured})
+
+
 def synthesize(truth: TruthModel = REFERENCE_TRUTH,
-               experiments: list[Experiment] | None = None) -> dict[str, pd.DataFrame]:
-    """Synthesize every experiment; recording ``i`` uses seed ``truth.seed + i``."""
-    experiments = REFERENCE_EXPERIMENTS if experiments is None else experiments
-    return {e.name: simulate_experiment(truth, e, truth.seed + i) for i, e in enumerate(experiments)}
+               experiments: list | None = None) -> dict[str, pd.DataFrame]:
+    """Synthesize every experiment (open-loop ones, then closed-loop ones); recording ``i`` uses seed ``truth.seed + i``."""
+    experiments = REFERENCE_EXPERIMENTS + REFERENCE_LOOP_EXPERIMENTS if experiments is None else experiments
+    recordings = {}
+    for i, e in enumerate(experiments):
+        simulate = simulate_loop_experiment if isinstance(e, LoopExperiment) else simulate_experiment
+        recordings[e.name] = simulate(truth, e, truth.seed + i)
+    return recordings
 
 
 def write_reference_data(folder: str | Path, truth: TruthModel = REFERENCE_TRUTH,

@@ -10,6 +10,7 @@ from conftest import NOISE_SD, pendulum_truth, servo_truth
 from pendulab.cli import main
 from pendulab.synthesis import (
     REFERENCE_EXPERIMENTS,
+    REFERENCE_LOOP_EXPERIMENTS,
     REFERENCE_TRUTH,
     Experiment,
     ImuTruth,
@@ -32,7 +33,7 @@ def peaks(t, x):
 # --------------------------------------------------------------------------- reproducibility
 def test_regenerated_reference_data_is_byte_identical(tmp_path, capsys):
     shipped = sorted(pendulab.DATA_DIR.glob("*.csv"))
-    assert len(shipped) == len(REFERENCE_EXPERIMENTS)
+    assert len(shipped) == len(REFERENCE_EXPERIMENTS) + len(REFERENCE_LOOP_EXPERIMENTS)
     first = write_reference_data(tmp_path / "first")
     assert sorted(p.name for p in first) == [p.name for p in shipped]
     for path in first:
