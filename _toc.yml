@@ -7,6 +7,11 @@ parts:
       - file: book/01_pendulum
       - file: book/02_servo
       - file: book/03_full_plant
+  - caption: "Lab report: control"
+    numbered: true
+    chapters:
+      - file: book/04_limits
+      - file: book/05_control
   - caption: "Back matter"
     chapters:
       - file: book/references

@@ -226,26 +226,28 @@ class DiscretePID:
     def c_code(self, function_name: str = "controller_update") -> str:
         """A C function running these difference equations (floats, static state)."""
         pid, Ts = self.pid, self.sample_time
-        limit = pid.output_limit if pid.output_limit is not None else float("inf")
+        f = _c_float
+        limit = f(pid.output_limit) if pid.output_limit is not None else "INFINITY"
         if self.method == "backward_diff":
-            increment = f"{pid.ki * Ts:.9g}f * e"
+            increment = f"{f(pid.ki * Ts)} * e"
         elif self.method == "tustin":
-            increment = f"{pid.ki * Ts * 0.5:.9g}f * (e + e_prev)"
+            increment = f"{f(pid.ki * Ts * 0.5)} * (e + e_prev)"
         else:
-            increment = f"{pid.ki * Ts:.9g}f * e_prev"
+            increment = f"{f(pid.ki * Ts)} * e_prev"
         lines = [
             f"/* {pid.name} controller, Ts = {Ts:g} s, {self.method}:",
             f"   kp = {pid.kp:g}, ki = {pid.ki:g} 1/s, kd = {pid.kd:g} s, Tf = {pid.derivative_filter:g} s. */",
             f"float {function_name}(float e)",
             "{",
             "    static float integral = 0.0f, derivative = 0.0f, e_prev = 0.0f;",
-            f"    const float limit = {limit:.9g}f;  /* rad */",
+            f"    const float limit = {limit};  /* rad */",
             f"    float increment = {increment};",
             "    float i_next = integral + increment;",
-            f"    float d_next = {self.alpha:.9g}f * derivative + {self.beta:.9g}f * (e - e_prev);",
-            f"    float u = {pid.kp:.9g}f * e + i_next + d_next;",
+            f"    float d_next = {f(self.alpha)} * derivative + {f(self.beta)} * (e - e_prev);",
+            f"    float u = {f(pid.kp)} * e + i_next + d_next;",
             "    if (u > limit || u < -limit) {",
-            "        if ((increment > 0.0f) == (u > 0.0f)) i_next = integral;  /* clamping anti-windup */",
+            "        /* clamping anti-windup: do not integrate further into saturation */",
+            "        if ((increment > 0.0f && u > 0.0f) || (increment < 0.0f && u < 0.0f)) i_next = integral;",
             "        u = u > limit ? limit : -limit;",
             "    }",
             "    integral = i_next; derivative = d_next; e_prev = e;",
@@ -253,6 +255,14 @@ class DiscretePID:
             "}",
         ]
         return "\n".join(lines)
+
+
+def _c_float(value: float) -> str:
+    """A C float literal: ``-0.4f``, ``0.0f``, ``1e-05f`` (always with a point or exponent)."""
+    text = f"{float(value):.9g}"
+    if not any(c in text for c in ".e"):
+        text += ".0"
+    return f"({text}f)" if text.startswith("-") else f"{text}f"
 
 
 def difference_equation(controller: ct.TransferFunction) -> tuple[np.ndarray, np.ndarray]:

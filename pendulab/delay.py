@@ -15,7 +15,7 @@ from scipy.linalg import expm
 
 __all__ = [
     "delayed_step_response", "pade", "pade_phase_error", "pade_validity_frequency",
-    "crossover_limit", "design_delay", "delay_samples",
+    "crossover_limit", "design_delay", "delay_samples", "frequency_response",
 ]
 
 
@@ -166,3 +166,13 @@ def delay_samples(delay: float, sample_time: float) -> int:
     if abs(n * sample_time - delay) > 1e-9 * max(1.0, delay):
         raise ValueError(f"a dead time of {delay:g} s is not a whole number of {sample_time:g} s samples")
     return n
+
+
+def frequency_response(system: ct.LTI, frequencies: np.ndarray, delay: float = 0.0) -> np.ndarray:
+    """``G(jw) e^{-jw delay}`` at each frequency (rad/s), as a complex array.
+
+    python-control cannot hold a dead time inside a continuous transfer
+    function; its frequency response is exact all the same.
+    """
+    w = np.asarray(frequencies, dtype=float)
+    return np.asarray(system(1j * w), dtype=complex).ravel() * np.exp(-1j * w * delay)

@@ -20,6 +20,7 @@ from scipy.ndimage import median_filter
 from scipy.optimize import least_squares
 
 from .data import (
+    MissingFileError,
     Recording,
     StepEvent,
     find_step,
@@ -66,6 +67,8 @@ __all__ = [
     "PlantIdentification",
     "identify_plant",
     "CRITICAL_SETTLING_CONSTANT",
+    "RigIdentification",
+    "identify_rig",
 ]
 
 #: Minimum samples for a free-response fit (two periods of a 1 Hz pendulum at 100 Hz).
@@ -975,3 +978,34 @@ def identify_plant(
     return PlantIdentification(plant_gain=_common_gain(fits), servo_gain=servo_gain,
                                servo_pole=servo_pole, pendulum_a1=pendulum_a1,
                                pendulum_a0=pendulum_a0, steps=fits)
+
+
+@dataclass(frozen=True)
+class RigIdentification:
+    """The whole identification chain of chapters 1–3 on one folder of recordings."""
+
+    pendulum: PendulumIdentification
+    servo: ServoIdentification
+    plant: PlantIdentification
+
+
+def identify_rig(folder: str | Path, fit_pendulum_damping: bool = True) -> RigIdentification:
+    """Identify pendulum, servo and full plant from a folder laid out like ``data/``.
+
+    Expects ``pendulum_free_response.csv``, ``servo_step_*.csv`` and
+    ``plant_step_*.csv``. The plant uses the damped-sinusoid pendulum and,
+    by default, refits its damping on the steps (chapter 3).
+    """
+    from .data import load_recording
+
+    folder = Path(folder)
+    servo_files = sorted(folder.glob("servo_step_*.csv"))
+    plant_files = sorted(folder.glob("plant_step_*.csv"))
+    for pattern, files in (("servo_step_*.csv", servo_files), ("plant_step_*.csv", plant_files)):
+        if not files:
+            raise MissingFileError(f"{folder}: no files matching {pattern}")
+    pendulum = identify_pendulum(load_recording(folder / "pendulum_free_response.csv", "pendulum"))
+    servo = identify_servo([load_recording(p, "servo") for p in servo_files])
+    plant = identify_plant([load_recording(p, "plant") for p in plant_files], servo.gain, servo.pole,
+                           *pendulum.denominator, fit_pendulum_damping=fit_pendulum_damping)
+    return RigIdentification(pendulum, servo, plant)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["percent_error", "fit_percent", "rms"]
+__all__ = ["percent_error", "fit_percent", "rms", "best_scale"]
 
 
 def rms(x: np.ndarray) -> float:
@@ -32,3 +32,16 @@ def fit_percent(measured: np.ndarray, simulated: np.ndarray) -> float:
     y = np.asarray(measured, dtype=float)
     error = y - np.asarray(simulated, dtype=float)
     return 100.0 * (1.0 - float(np.linalg.norm(error)) / float(np.linalg.norm(y - y.mean())))
+
+
+def best_scale(measured: np.ndarray, unit_response: np.ndarray) -> float:
+    """The least-squares ``c`` in ``measured ~ c * unit_response``: ``<y, y1> / <y1, y1>``.
+
+    Used where a response is linear in one unknown, such as the strength of a
+    tap on the pendulum.
+    """
+    y1 = np.asarray(unit_response, dtype=float)
+    energy = float(y1 @ y1)
+    if energy == 0:
+        raise ValueError("the unit response is identically zero")
+    return float(np.asarray(measured, dtype=float) @ y1) / energy

@@ -12,7 +12,7 @@ import numpy as np
 
 __all__ = [
     "STYLE", "COLORS", "use_style", "figure", "plot_series", "plot_response_grid",
-    "plot_noise_sensitivity", "plot_local_damping",
+    "plot_noise_sensitivity", "plot_local_damping", "plot_bode", "plot_root_locus", "plot_xy",
 ]
 
 #: Colours: measurement, our model, the report's model, extra.
@@ -154,4 +154,84 @@ def plot_local_damping(frame, lines: dict | None = None):
     ax.set_xlabel("swing amplitude (deg)")
     ax.set_ylabel("damping ratio")
     fig.legend(loc="outside lower center", ncols=3)
+    return fig
+
+
+def plot_bode(frequencies, responses: dict, *, marks: dict | None = None, phase_wrap: bool = False):
+    """Magnitude (dB) and phase (deg) of several frequency responses; returns the figure.
+
+    Parameters
+    ----------
+    frequencies : array_like
+        rad/s.
+    responses : dict
+        ``label -> complex response`` (e.g. from :func:`pendulab.delay.frequency_response`).
+    marks : dict, optional
+        ``label -> frequencies`` drawn as vertical dotted lines (e.g. crossovers).
+    """
+    w = np.asarray(frequencies, float)
+    fig, (top, bottom) = figure(2, 1, figsize=(7.0, 5.2), sharex=True)
+    styles = [COLORS["model"], COLORS["report"], COLORS["extra"], COLORS["truth"], "0.3"]
+    for color, (label, response) in zip(styles, responses.items()):
+        response = np.asarray(response, complex)
+        phase = np.rad2deg(np.unwrap(np.angle(response)))
+        if phase_wrap:
+            phase = (phase + 180.0) % 360.0 - 180.0
+        top.semilogx(w, 20 * np.log10(np.abs(response)), color=color, label=label)
+        bottom.semilogx(w, phase, color=color, label=label)
+    top.axhline(0.0, color="0.3", lw=0.8)
+    for (label, where), color in zip((marks or {}).items(), ["0.35", COLORS["truth"], COLORS["extra"]]):
+        for i, frequency in enumerate(np.atleast_1d(where)):
+            for ax in (top, bottom):
+                ax.axvline(frequency, color=color, ls=":", lw=1.0, label=label if (ax is top and i == 0) else None)
+    top.set_ylabel("magnitude (dB)")
+    bottom.set_ylabel("phase (deg)")
+    bottom.set_xlabel("frequency (rad/s)")
+    top.legend(loc="best")
+    return fig
+
+
+def plot_root_locus(loci, poles, zeros, *, marked: dict | None = None, xlim=None, ylim=None):
+    """Root locus branches (from :func:`control.root_locus_map`), open-loop poles (x) and zeros (o).
+
+    ``marked`` maps a label to closed-loop poles drawn as filled dots.
+    """
+    fig, ax = figure(figsize=(6.0, 4.6))
+    loci = np.asarray(loci, complex)
+    for branch in loci.T:
+        ax.plot(branch.real, branch.imag, color=COLORS["model"], lw=1.2)
+    ax.plot(np.real(poles), np.imag(poles), "x", color=COLORS["report"], ms=8, mew=1.6, label="open-loop poles")
+    ax.plot(np.real(zeros), np.imag(zeros), "o", mfc="none", color=COLORS["report"], ms=7, label="zeros")
+    for (label, where), color in zip((marked or {}).items(), [COLORS["extra"], COLORS["truth"]]):
+        ax.plot(np.real(where), np.imag(where), "o", color=color, ms=6, label=label)
+    ax.axvline(0.0, color="0.3", lw=0.8)
+    ax.axhline(0.0, color="0.3", lw=0.8)
+    if xlim:
+        ax.set_xlim(*xlim)
+    if ylim:
+        ax.set_ylim(*ylim)
+    ax.set_xlabel("real part (1/s)")
+    ax.set_ylabel("imaginary part (rad/s)")
+    ax.legend(loc="best")
+    return fig
+
+
+def plot_xy(x, series: dict, *, xlabel: str, ylabel: str, logx: bool = False, logy: bool = False,
+            hlines: dict | None = None, vlines: dict | None = None, markers: bool = False):
+    """Several curves against a shared ``x``, with optional labelled reference lines; returns the figure."""
+    fig, ax = figure()
+    styles = [COLORS["model"], COLORS["report"], COLORS["extra"], COLORS["truth"], "0.3"]
+    for color, (label, y) in zip(styles, series.items()):
+        ax.plot(x, y, "o-" if markers else "-", ms=3, color=color, label=label)
+    for (label, value), color in zip((hlines or {}).items(), ["0.3", COLORS["truth"]]):
+        ax.axhline(value, color=color, ls="--", lw=1.0, label=label)
+    for (label, value), color in zip((vlines or {}).items(), ["0.3", COLORS["truth"]]):
+        ax.axvline(value, color=color, ls=":", lw=1.0, label=label)
+    if logx:
+        ax.set_xscale("log")
+    if logy:
+        ax.set_yscale("log")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.legend(loc="best")
     return fig

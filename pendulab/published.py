@@ -26,6 +26,9 @@ __all__ = [
     "consistency_table",
     "lab_report_transfer_function",
     "lab_report_state_space",
+    "PublishedClaim",
+    "CLAIMS",
+    "claims_table",
 ]
 
 LAB_REPORT = "lab report"
@@ -330,3 +333,47 @@ def lab_report_state_space():
     B = [[0.0], [v("ss.B2")], [0.0], [v("ss.B4")]]
     return ct.ss(A, B, [[1.0, 0.0, 0.0, 0.0]], [[0.0]], inputs="u", outputs="theta",
                  states=["theta", "theta_dot", "phi", "phi_dot"], name="state space (report)")
+
+
+@dataclass(frozen=True)
+class PublishedClaim:
+    """A statement a document makes that is not a single number.
+
+    Attributes
+    ----------
+    key, document, section : str
+    text : str
+        The claim, in English, as close to the document as possible.
+    """
+
+    key: str
+    document: str
+    section: str
+    text: str
+
+
+_CLAIMS = [
+    PublishedClaim("p.stable", LAB_REPORT, "§3.3", "kp = -0.4 stabilizes the plant, with its delay"),
+    PublishedClaim("pi.theta_returns", LAB_REPORT, "§3.4.1", "after a 5° reference step, theta returns to 0"),
+    PublishedClaim("pi.u_ramps", LAB_REPORT, "§3.4.1", "the command u then varies linearly with time"),
+    PublishedClaim("pi.bias_drift", LAB_REPORT, "§3.4",
+                   "without gyro-bias compensation the servo moves slowly at rest under PI; "
+                   "averaging the first 100 samples fixes it"),
+    PublishedClaim("pd.stable", LAB_REPORT, "§3.5", "the PD loop (kd = -0.01) is stable (Fig. 15)"),
+    PublishedClaim("pd.noise", LAB_REPORT, "§3.5",
+                   "the derivative amplifies measurement noise; regularizing poles would reduce it"),
+    PublishedClaim("pd.formula", LAB_REPORT, "§3.5", "the PD controller is C(s) = kp + ki s"),
+]
+
+#: Every published claim, by key.
+CLAIMS: dict[str, PublishedClaim] = {claim.key: claim for claim in _CLAIMS}
+
+
+def claims_table(rows: list[tuple]) -> pd.DataFrame:
+    """Claims against evidence: rows of ``(key, evidence, holds)``, ``holds`` True, False or None (partly)."""
+    records = []
+    for key, evidence, holds in rows:
+        claim = CLAIMS[key]
+        status = {True: "reproduced", False: "does not hold", None: "partly"}[holds]
+        records.append({"claim": claim.text, "section": claim.section, "our evidence": evidence, "status": status})
+    return pd.DataFrame.from_records(records)

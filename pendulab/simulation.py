@@ -31,6 +31,7 @@ __all__ = [
     "crossings",
     "LoopCrossings",
     "loop_crossings",
+    "actuator_limit_sweep",
 ]
 
 
@@ -50,8 +51,10 @@ class ImuModel:
         White-noise standard deviations (rad/s, rad).
     calibration_samples : int
         If positive, the bias is estimated as the mean gyro reading over the
-        first this many samples (the pendulum must be at rest then) and
-        subtracted, as the report's start-up routine does with 100 samples.
+        first this many samples and subtracted from then on, as the report's
+        start-up routine does with 100 samples. The controller does not run
+        during calibration (the command is 0) and the filter restarts from
+        the accelerometer angle when it ends.
     """
 
     filter_coefficient: float = 0.98
@@ -169,15 +172,24 @@ def simulate_sampled_loop(
             rate = C @ (A @ x + B * applied)
             gyro = rate + imu.gyro_bias + (rng.normal(0.0, imu.gyro_noise) if imu.gyro_noise else 0.0)
             accel = theta[k] + (rng.normal(0.0, imu.accelerometer_noise) if imu.accelerometer_noise else 0.0)
-            if k < imu.calibration_samples:
+            calibrating = k < imu.calibration_samples
+            if calibrating:
                 gyro_sum += gyro
                 if k == imu.calibration_samples - 1:
                     bias_estimate = gyro_sum / imu.calibration_samples
+                    estimate = None  # restart the filter from the accelerometer once calibrated
             a = imu.filter_coefficient
-            estimate = accel if estimate is None else a * (estimate + (gyro - bias_estimate) * Ts) + (1 - a) * accel
-            measured[k] = estimate
-        error = r[k] - measured[k] if feedback else r[k]
-        computed = controller.update(error)
+            if calibrating:
+                measured[k] = accel
+            else:
+                estimate = accel if estimate is None else a * (estimate + (gyro - bias_estimate) * Ts) + (1 - a) * accel
+                measured[k] = estimate
+        # While the IMU calibrates, the controller does not run (the rig's start-up routine).
+        if imu is not None and k < imu.calibration_samples:
+            computed = 0.0
+        else:
+            error = r[k] - measured[k] if feedback else r[k]
+            computed = controller.update(error)
         pending.append(computed)
         applied = pending.pop(0)
         command[k] = applied
@@ -271,7 +283,8 @@ def continuous_loop_initial_response(
     theta = np.asarray(response.outputs, float)
     u = -np.asarray(ct.forced_response(feedback_path, T=T, U=theta).outputs, float)
     # The feedback path starts at rest, so its response to theta is the command.
-    return ct.TimeResponseData(T, np.vstack([theta, u]), output_labels=["theta", "u"], title="continuous loop")
+    return ct.TimeResponseData(T, np.vstack([theta, u]), output_labels=["theta", "u"], title="continuous loop",
+                               issiso=False)
 
 
 def crossings(frequencies: np.ndarray, values: np.ndarray, level: float) -> np.ndarray:
@@ -327,3 +340,36 @@ def loop_crossings(loop: ct.LTI, delay: float = 0.0, frequencies: np.ndarray | N
     pm = np.rad2deg(np.angle(-at(gain_crossovers))) if len(gain_crossovers) else np.zeros(0)
     gm = 1.0 / np.abs(at(phase_crossovers)) if len(phase_crossovers) else np.zeros(0)
     return LoopCrossings(gain_crossovers, pm, phase_crossovers, gm)
+
+
+def actuator_limit_sweep(plant: ct.LTI, gains, delay: float = 0.0, pade_order: int = 6,
+                         frequencies: np.ndarray | None = None):
+    """Proportional gains against closed-loop bandwidth and the peak of ``|S_u| = |C / (1 + C G)|``.
+
+    For each ``kp``: whether the continuous loop ``kp G e^{-s delay}`` is
+    stable (delay by Padé of ``pade_order``), the upper -3 dB frequency of
+    ``|T| = |C G / (1 + C G)|`` (rad/s) and the peak of ``|S_u|`` over
+    frequency. A reference of amplitude ``r`` asks for a command up to
+    ``r * max|S_u|``, which must stay within the servo's +/- pi/3.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``kp``, ``stable``, ``bandwidth`` (rad/s), ``su_peak``.
+    """
+    import pandas as pd
+
+    w = np.logspace(-1, 3, 4000) if frequencies is None else np.asarray(frequencies, float)
+    G = np.asarray(plant(1j * w), complex).ravel() * np.exp(-1j * w * delay)
+    delayed = ct.tf(plant) * (pade(delay, pade_order) if delay > 0 else 1)
+    rows = []
+    for kp in gains:
+        loop = kp * G
+        T = np.abs(loop / (1 + loop))
+        su = np.abs(kp / (1 + loop))
+        above = np.flatnonzero(T >= 1 / np.sqrt(2))
+        bandwidth = float(w[above[-1]]) if len(above) else float("nan")
+        poles = ct.feedback(kp * delayed, 1).poles()
+        rows.append({"kp": kp, "stable": bool(np.all(poles.real < 0)), "bandwidth": bandwidth,
+                     "su_peak": float(su.max())})
+    return pd.DataFrame(rows)
