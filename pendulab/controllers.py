@@ -227,7 +227,6 @@ class DiscretePID:
         """A C function running these difference equations (floats, static state)."""
         pid, Ts = self.pid, self.sample_time
         f = _c_float
-        limit = f(pid.output_limit) if pid.output_limit is not None else "INFINITY"
         if self.method == "backward_diff":
             increment = f"{f(pid.ki * Ts)} * e"
         elif self.method == "tustin":
@@ -240,16 +239,21 @@ class DiscretePID:
             f"float {function_name}(float e)",
             "{",
             "    static float integral = 0.0f, derivative = 0.0f, e_prev = 0.0f;",
-            f"    const float limit = {limit};  /* rad */",
             f"    float increment = {increment};",
             "    float i_next = integral + increment;",
             f"    float d_next = {f(self.alpha)} * derivative + {f(self.beta)} * (e - e_prev);",
             f"    float u = {f(pid.kp)} * e + i_next + d_next;",
-            "    if (u > limit || u < -limit) {",
-            "        /* clamping anti-windup: do not integrate further into saturation */",
-            "        if ((increment > 0.0f && u > 0.0f) || (increment < 0.0f && u < 0.0f)) i_next = integral;",
-            "        u = u > limit ? limit : -limit;",
-            "    }",
+        ]
+        if pid.output_limit is not None:
+            lines += [
+                f"    const float limit = {f(pid.output_limit)};  /* rad */",
+                "    if (u > limit || u < -limit) {",
+                "        /* clamping anti-windup: do not integrate further into saturation */",
+                "        if ((increment > 0.0f && u > 0.0f) || (increment < 0.0f && u < 0.0f)) i_next = integral;",
+                "        u = u > limit ? limit : -limit;",
+                "    }",
+            ]
+        lines += [
             "    integral = i_next; derivative = d_next; e_prev = e;",
             "    return u;",
             "}",
@@ -288,7 +292,8 @@ def format_difference_equation(controller: ct.TransferFunction, digits: int = 6)
             return ""
         sign = "-" if coefficient < 0 else ("" if first else "+")
         index = "k" if lag == 0 else f"k-{lag}"
-        return f"{' ' if not first else ''}{sign}{' ' if not first else ''}{abs(coefficient):.{digits}g} {signal}[{index}]"
+        magnitude = "" if np.isclose(abs(coefficient), 1.0, rtol=0, atol=10.0**-digits) else f"{abs(coefficient):.{digits}g} "
+        return f"{' ' if not first else ''}{sign}{' ' if not first else ''}{magnitude}{signal}[{index}]"
 
     parts = []
     for lag, coefficient in enumerate(b):

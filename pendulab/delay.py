@@ -103,11 +103,28 @@ def pade(delay: float, order: int) -> ct.TransferFunction:
 
 
 def pade_phase_error(delay: float, order: int, frequencies: np.ndarray) -> np.ndarray:
-    """Phase of the Padé approximation minus the exact phase ``-w delay`` (rad), unwrapped."""
-    w = np.asarray(frequencies, dtype=float)
+    """Phase of the Padé approximation minus the exact phase ``-w delay`` (rad).
+
+    The phase is summed from the angles of ``jw`` seen from each zero and
+    pole, each continuous in ``w``, so it needs no unwrapping and is right at
+    any single frequency.
+    """
+    w = np.atleast_1d(np.asarray(frequencies, dtype=float))
     approximation = pade(delay, order)
-    phase = np.unwrap(np.angle(approximation(1j * w)))
-    return phase - (-w * delay)
+    zeros, poles = approximation.zeros(), approximation.poles()
+
+    def angles(s, roots):
+        # angle(jw - r) up to a constant: seen from the side of the imaginary axis
+        # away from r, the vector never crosses the branch cut of angle().
+        roots = roots[None, :]
+        return np.where(roots.real > 0, np.angle(roots - s), np.angle(s - roots))
+
+    def phase(omega):
+        s = 1j * np.asarray(omega, float)[:, None]
+        return np.sum(angles(s, zeros), axis=1) - np.sum(angles(s, poles), axis=1)
+
+    # Measured from w = 0, where the approximation's phase is zero (mod 2 pi).
+    return phase(w) - phase(np.zeros(1))[0] + w * delay
 
 
 def pade_validity_frequency(delay: float, order: int, tolerance_deg: float = 5.0) -> float:
@@ -132,8 +149,7 @@ def pade_validity_frequency(delay: float, order: int, tolerance_deg: float = 5.0
         return float(w[0])
 
     def excess(frequency):
-        grid = np.linspace(0.0, frequency, 200)
-        return float(np.abs(pade_phase_error(delay, order, grid))[-1] - tolerance)
+        return float(np.abs(pade_phase_error(delay, order, [frequency]))[0] - tolerance)
 
     return float(brentq(excess, w[i - 1], w[i], xtol=1e-10 * w[i]))
 

@@ -410,7 +410,7 @@ def simulate_loop_experiment(truth: TruthModel, experiment: LoopExperiment, seed
     a = imu.filter_coefficient
     # Settle the filter with the pendulum at rest for 2 s.
     estimate = 0.0
-    for _ in range(int(round(2.0 / dt))):
+    for _ in range(int(round(2.0 / dt)) if imu.complementary_filter else 0):
         accel = rng.normal(0.0, imu.accelerometer_noise)
         gyro = imu.gyro_bias + rng.normal(0.0, imu.gyro_noise)
         estimate = a * (estimate + gyro * dt) + (1 - a) * accel
@@ -435,10 +435,13 @@ def simulate_loop_experiment(truth: TruthModel, experiment: LoopExperiment, seed
     for k in range(n):
         if k == kick_index:
             x = x + np.array([0.0, experiment.kick_rate, 0.0, 0.0])
-        accel = x[0] + rng.normal(0.0, imu.accelerometer_noise)
-        gyro = x[1] + imu.gyro_bias + rng.normal(0.0, imu.gyro_noise)
-        estimate = a * (estimate + gyro * dt) + (1 - a) * accel
-        measured[k] = estimate
+        if imu.complementary_filter:
+            accel = x[0] + rng.normal(0.0, imu.accelerometer_noise)
+            gyro = x[1] + imu.gyro_bias + rng.normal(0.0, imu.gyro_noise)
+            estimate = a * (estimate + gyro * dt) + (1 - a) * accel
+            measured[k] = estimate + (rng.normal(0.0, imu.white_noise) if imu.white_noise else 0.0)
+        else:
+            measured[k] = x[0] + (rng.normal(0.0, imu.white_noise) if imu.white_noise else 0.0)
         commands[k] = controller.update(experiment.reference - estimate)
         # During [k dt, (k+1) dt] the servo sees command k - whole - 1 until k dt + fraction, then k - whole.
         switch = t[k] + fraction
