@@ -19,6 +19,7 @@ import numpy as np
 
 from .controllers import PID, DiscretePID
 from .delay import pade
+from .metrics import best_scale
 
 __all__ = [
     "ImuModel",
@@ -32,6 +33,9 @@ __all__ = [
     "LoopCrossings",
     "loop_crossings",
     "actuator_limit_sweep",
+    "crossings_table",
+    "stability_table",
+    "simulate_tap",
 ]
 
 
@@ -373,3 +377,94 @@ def actuator_limit_sweep(plant: ct.LTI, gains, delay: float = 0.0, pade_order: i
         rows.append({"kp": kp, "stable": bool(np.all(poles.real < 0)), "bandwidth": bandwidth,
                      "su_peak": float(su.max())})
     return pd.DataFrame(rows)
+
+
+def crossings_table(loop: ct.LTI, label: str, delay: float, max_frequency: float = 150.0):
+    """Every crossing of a loop's Bode plot up to ``max_frequency`` (rad/s), without and with ``delay`` (s).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per crossing: loop, delay, kind of crossing, frequency
+        (rad/s) and the margin there (phase margin in degrees or gain margin).
+    """
+    import pandas as pd
+
+    w = np.logspace(-2, np.log10(max_frequency), 200001)
+    rows = []
+    for name, d in (("no delay", 0.0), (f"delay {delay:g} s", delay)):
+        c = loop_crossings(loop, d, frequencies=w)
+        for wc, pm in zip(c.gain_crossovers, c.phase_margins):
+            rows.append({"loop": label, "delay": name, "crossing": "gain crossover",
+                         "frequency (rad/s)": round(float(wc), 3), "margin": f"phase margin {pm:.1f}°"})
+        for wp, gm in zip(c.phase_crossovers, c.gain_margins):
+            rows.append({"loop": label, "delay": name, "crossing": "phase crossover",
+                         "frequency (rad/s)": round(float(wp), 3),
+                         "margin": f"gain margin {gm:.2f} ({20 * np.log10(gm):.1f} dB)"})
+    return pd.DataFrame(rows)
+
+
+def stability_table(pid: PID, plants: dict, sample_time: float, dead_time_samples: int,
+                    methods=("backward_diff", "tustin")):
+    """Stability of the sampled loop for each discretization and plant, without and with the dead time.
+
+    Parameters
+    ----------
+    pid : PID
+    plants : dict
+        ``name -> continuous plant``.
+    sample_time : float
+        Ts (s).
+    dead_time_samples : int
+    methods : iterable of str
+        Discretizations to check (ZOH is skipped for an unfiltered derivative).
+    """
+    import pandas as pd
+
+    rows = []
+    for method in methods:
+        if method == "zoh" and not pid.is_proper:
+            continue
+        Cz = pid.discretize(sample_time, method)
+        for name, plant in plants.items():
+            poles = discrete_loop_poles(plant, Cz, dead_time_samples)
+            rows.append({"controller": pid.name, "discretization": method, "plant": name,
+                         "no dead time": loop_stability(plant, Cz, 0),
+                         f"{dead_time_samples} samples of dead time": loop_stability(plant, Cz, dead_time_samples),
+                         "largest |z|": round(float(np.abs(poles[0])), 6)})
+    return pd.DataFrame(rows)
+
+
+def simulate_tap(plant: ct.LTI, controller: DiscretePID, duration: float, kick_time: float,
+                 rate_state: int = 1, measured: np.ndarray | None = None, **options):
+    """A tap on the pendulum: a unit jump of its angular velocity at ``kick_time`` (s).
+
+    The response is linear in the tap's strength, so when a ``measured``
+    angle is given the strength (rad/s) is its least-squares scale.
+
+    Parameters
+    ----------
+    plant : control.StateSpace
+        Continuous plant whose state ``rate_state`` is the pendulum's angular velocity.
+    controller : DiscretePID
+    duration, kick_time : float
+        s.
+    measured : array_like, optional
+        Recorded angle at the same samples (rad).
+    **options
+        Passed to :func:`simulate_sampled_loop` (e.g. ``dead_time_samples``).
+
+    Returns
+    -------
+    strength : float
+        Fitted tap strength (rad/s), or 1 without ``measured``.
+    response : control.TimeResponseData
+        The response to a unit tap.
+    """
+    sys = ct.ss(plant)
+    kick = np.zeros(sys.nstates)
+    kick[rate_state] = 1.0
+    response = simulate_sampled_loop(sys, controller, duration, kick_time=kick_time, kick_state=kick, **options)
+    if measured is None:
+        return 1.0, response
+    return best_scale(measured, response.outputs[0][: len(measured)]), response

@@ -540,3 +540,46 @@ def test_noiseless_truth_gives_noiseless_loop_recordings():
     experiment = LoopExperiment("ideal", PID(kp=KP), "backward_diff", **SHORT)
     frame = simulate_loop_experiment(noiseless(REFERENCE_TRUTH), experiment)
     np.testing.assert_array_equal(frame["theta"].to_numpy()[:50], 0.0)
+
+
+# --------------------------------------------------------------------------- chapter helpers
+def test_crossings_table_lists_every_crossing_below_the_limit():
+    from pendulab.published import lab_report_transfer_function
+    from pendulab.simulation import crossings_table, loop_crossings
+
+    loop = -0.4 * lab_report_transfer_function()
+    table = crossings_table(loop, "P", 0.065, max_frequency=150.0)
+    delayed = table[table.delay != "no delay"]
+    direct = loop_crossings(loop, 0.065, frequencies=np.logspace(-2, np.log10(150.0), 200001))
+    assert (delayed.crossing == "phase crossover").sum() == len(direct.phase_crossovers)
+    assert (table.crossing == "gain crossover").sum() == 4  # two crossovers, with and without delay
+    assert table["frequency (rad/s)"].max() <= 150.0
+
+
+def test_stability_table_skips_zoh_for_an_unfiltered_derivative():
+    from pendulab.controllers import PID
+    from pendulab.published import lab_report_transfer_function
+    from pendulab.simulation import stability_table
+
+    plant = ct.ss(lab_report_transfer_function())
+    table = stability_table(PID(kp=-0.4, kd=-0.01), {"report": plant}, 0.01, 6,
+                            methods=("backward_diff", "tustin", "zoh"))
+    assert list(table.discretization) == ["backward_diff", "tustin"]
+    assert list(table["6 samples of dead time"]) == ["stable", "unstable"]
+
+
+def test_simulate_tap_recovers_a_known_strength():
+    from pendulab.controllers import PID
+    from pendulab.simulation import simulate_tap
+    from pendulab.published import get, lab_report_transfer_function
+    from pendulab.plants import full_plant_ss
+
+    K = get("plant.numerator").value / get("servo.gain").value
+    p = get("servo.pole").value
+    plant = full_plant_ss(K, get("servo.gain").value, -2 * p, p**2, get("pendulum.a1").value, get("pendulum.a0").value)
+    controller = PID(kp=-0.4).implementation(0.01, "backward_diff")
+    _, unit = simulate_tap(plant, controller, 4.0, 1.0, dead_time_samples=6)
+    assert np.all(unit.outputs[0][:100] == 0.0)  # nothing before the tap
+    assert unit.states[1, 100] == pytest.approx(1.0)  # the tap is a unit jump of the angular velocity
+    strength, _ = simulate_tap(plant, controller, 4.0, 1.0, measured=0.37 * unit.outputs[0], dead_time_samples=6)
+    assert strength == pytest.approx(0.37, rel=1e-12)
