@@ -52,6 +52,8 @@ __all__ = [
     "noise_sensitivity",
     "peak_envelope",
     "local_damping",
+    "AmplitudeDamping",
+    "fit_amplitude_damping",
     "critical_settling_constant",
     "FreeServoFit",
     "CriticalServoFit",
@@ -510,6 +512,45 @@ def local_damping(t: np.ndarray, theta: np.ndarray) -> pd.DataFrame:
         "amplitude": np.sqrt(peaks[:-2] * peaks[2:]),
         "damping_ratio": np.log(ratio) / (2 * np.pi),
     })
+
+
+@dataclass(frozen=True)
+class AmplitudeDamping:
+    """Damping ratio as a straight line in amplitude, ``zeta(A) = viscous + 4 c A / (3 pi)``.
+
+    Attributes
+    ----------
+    viscous_damping_ratio : float
+        ``zeta`` extrapolated to zero amplitude.
+    quadratic_drag : float
+        ``c`` (1/rad) of a drag torque ``c |theta_dot| theta_dot`` per unit inertia,
+        from the slope: an aerodynamic term dissipates, per cycle, as much as a
+        viscous one of damping ratio ``4 c A / (3 pi)``.
+    """
+
+    viscous_damping_ratio: float
+    quadratic_drag: float
+
+    def damping_ratio(self, amplitude):
+        """The fitted line at ``amplitude`` (rad)."""
+        return self.viscous_damping_ratio + 4.0 * self.quadratic_drag * np.asarray(amplitude) / (3.0 * np.pi)
+
+
+def fit_amplitude_damping(local: pd.DataFrame) -> AmplitudeDamping:
+    """Fit :class:`AmplitudeDamping` to the output of :func:`local_damping`.
+
+    Weighted least squares: each squared residual is weighted by the
+    squared amplitude, because the log decrement of small swings is
+    dominated by sensor noise.
+    """
+    amplitude = local["amplitude"].to_numpy()
+    zeta = local["damping_ratio"].to_numpy()
+    if len(amplitude) < 3:
+        raise ValueError("need at least three peak pairs to fit damping against amplitude")
+    weights = amplitude / amplitude.max()
+    X = np.column_stack([np.ones_like(amplitude), amplitude]) * weights[:, None]
+    (intercept, slope), *_ = np.linalg.lstsq(X, zeta * weights, rcond=None)
+    return AmplitudeDamping(float(intercept), float(slope * 3.0 * np.pi / 4.0))
 
 
 # --------------------------------------------------------------------------- servo

@@ -139,21 +139,24 @@ def plot_noise_sensitivity(frame, truth: float | None = None, quantity: str = "n
     return fig
 
 
-def plot_local_damping(frame, lines: dict | None = None):
+def plot_local_damping(frame, lines: dict | None = None, curves: dict | None = None):
     """Damping ratio against swing amplitude (from :func:`pendulab.identification.local_damping`).
 
-    ``lines`` maps a label to a constant damping ratio drawn for comparison.
+    ``lines`` maps a label to a constant damping ratio drawn for comparison;
+    ``curves`` maps a label to ``(amplitudes in rad, damping ratios)``.
     """
-    fig, ax = figure(figsize=(7.0, 3.4))
+    fig, ax = figure(figsize=(7.0, 3.6))
     ax.plot(np.rad2deg(frame["amplitude"]), frame["damping_ratio"], "o", ms=3,
             color=COLORS["measured"], label="recording, peak to peak")
     styles = [COLORS["model"], COLORS["report"], COLORS["extra"]]
     for color, (label, value) in zip(styles, (lines or {}).items()):
         ax.axhline(value, color=color, ls="--", label=label)
+    for (label, (x, y)), color in zip((curves or {}).items(), [COLORS["truth"], "0.3"]):
+        ax.plot(np.rad2deg(np.asarray(x)), y, color=color, lw=1.6, label=label)
     ax.set_xscale("log")
     ax.set_xlabel("swing amplitude (deg)")
     ax.set_ylabel("damping ratio")
-    fig.legend(loc="outside lower center", ncols=3)
+    fig.legend(loc="outside lower center", ncols=2)
     return fig
 
 
