@@ -51,6 +51,7 @@ __all__ = [
     "simulate_free_response",
     "noise_sensitivity",
     "peak_envelope",
+    "rest_value",
     "local_damping",
     "AmplitudeDamping",
     "fit_amplitude_damping",
@@ -469,24 +470,48 @@ def noise_sensitivity(
     return pd.DataFrame.from_records(rows)
 
 
-def peak_envelope(t: np.ndarray, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Times (s) and magnitudes (rad) of the local extrema of ``|theta - rest|``.
-
-    One extremum per half period: the largest ``|theta|`` between two
-    consecutive crossings of the rest value (the median of the last tenth).
-    """
-    t = np.asarray(t, float)
-    x = np.asarray(theta, float)
-    x = x - np.median(x[-max(1, len(x) // 10):])
+def _extrema(t: np.ndarray, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Times and signed values of the largest ``|x|`` between consecutive zero crossings of ``x``."""
     crossings = np.flatnonzero(np.signbit(x[1:]) != np.signbit(x[:-1])) + 1
-    times, peaks = [], []
+    times, values = [], []
     for start, stop in zip(crossings[:-1], crossings[1:]):
         if stop - start < 3:
             continue
         i = start + int(np.argmax(np.abs(x[start:stop])))
         times.append(t[i])
-        peaks.append(abs(x[i]))
-    return np.array(times), np.array(peaks)
+        values.append(x[i])
+    return np.array(times), np.array(values)
+
+
+def rest_value(t: np.ndarray, theta: np.ndarray) -> float:
+    """The angle a free response oscillates about (rad), from its extrema.
+
+    The extrema of ``c + e^{-sigma t}(A cos wd t + B sin wd t)`` form a
+    geometric sequence about ``c``, so three consecutive ones ``P0, P1, P2``
+    give it exactly: ``c = (P0 P2 - P1^2) / (P0 + P2 - 2 P1)``. The median
+    over the recording is returned. A first guess, the median of the last
+    tenth, only serves to find the extrema.
+    """
+    t = np.asarray(t, float)
+    x = np.asarray(theta, float)
+    guess = float(np.median(x[-max(1, len(x) // 10):]))
+    _, values = _extrema(t, x - guess)
+    if len(values) < 3:
+        return guess
+    p0, p1, p2 = values[:-2], values[1:-1], values[2:]
+    return guess + float(np.median((p0 * p2 - p1**2) / (p0 + p2 - 2 * p1)))
+
+
+def peak_envelope(t: np.ndarray, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Times (s) and magnitudes (rad) of the local extrema of ``|theta - rest|``.
+
+    One extremum per half period: the largest ``|theta - rest|`` between two
+    consecutive crossings of the rest value (:func:`rest_value`).
+    """
+    t = np.asarray(t, float)
+    x = np.asarray(theta, float)
+    times, values = _extrema(t, x - rest_value(t, x))
+    return times, np.abs(values)
 
 
 def local_damping(t: np.ndarray, theta: np.ndarray) -> pd.DataFrame:

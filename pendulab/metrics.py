@@ -31,7 +31,10 @@ def fit_percent(measured: np.ndarray, simulated: np.ndarray) -> float:
     """MATLAB's ``compare`` fit, ``100 (1 - ||y - y_model|| / ||y - mean(y)||)`` (%)."""
     y = np.asarray(measured, dtype=float)
     error = y - np.asarray(simulated, dtype=float)
-    return 100.0 * (1.0 - float(np.linalg.norm(error)) / float(np.linalg.norm(y - y.mean())))
+    spread = float(np.linalg.norm(y - y.mean()))
+    if spread == 0:
+        raise ValueError("the measured signal is constant: the fit percentage is undefined")
+    return 100.0 * (1.0 - float(np.linalg.norm(error)) / spread)
 
 
 def best_scale(measured: np.ndarray, unit_response: np.ndarray) -> float:

@@ -374,6 +374,8 @@ def claims_table(rows: list[tuple]) -> pd.DataFrame:
     records = []
     for key, evidence, holds in rows:
         claim = CLAIMS[key]
+        if holds not in (True, False, None):
+            raise ValueError(f"claim {key!r}: holds must be True, False or None (partly), got {holds!r}")
         status = {True: "reproduced", False: "does not hold", None: "partly"}[holds]
         records.append({"claim": claim.text, "section": claim.section, "our evidence": evidence, "status": status})
     return pd.DataFrame.from_records(records)

@@ -271,6 +271,7 @@ def continuous_loop_initial_response(
     The delay is replaced by a Padé approximation of ``pade_order``; an
     unfiltered derivative is given a filter 1000 times faster than the
     plant's fastest pole so that the loop has a state-space realization.
+    The loop is linear: ``controller.output_limit`` is not applied.
     Outputs: ``theta`` and the command ``u``.
     """
     sys = ct.ss(plant)
@@ -278,15 +279,26 @@ def continuous_loop_initial_response(
     if not pid.is_proper:
         fastest = float(np.max(np.abs(sys.poles())))
         pid = PID(pid.kp, pid.ki, pid.kd, derivative_filter=1.0 / (1000.0 * fastest), output_limit=None)
-    feedback_path = ct.ss(pid.transfer_function())
+    controller_ss = ct.ss(pid.transfer_function())
+    feedback_path = controller_ss
     if delay > 0:
-        feedback_path = ct.ss(pade(delay, pade_order)) * feedback_path
+        # For a product b * a, python-control orders the states [a, b]: controller first, then delay.
+        feedback_path = ct.ss(pade(delay, pade_order)) * controller_ss
     closed = ct.feedback(sys, feedback_path, sign=-1)
-    x = np.concatenate([np.asarray(x0, float), np.zeros(closed.nstates - sys.nstates)])
+    # The controller is switched on at t = 0 without a derivative kick: its filter starts in
+    # equilibrium with the initial angle (an integrator has none and starts at zero). The delay
+    # starts empty: the first command reaches the plant after the dead time.
+    x0 = np.asarray(x0, float)
+    theta0 = float(np.asarray(sys.C)[0] @ x0)
+    Ac, Bc = np.asarray(controller_ss.A), np.asarray(controller_ss.B)[:, 0]
+    settled = np.zeros(controller_ss.nstates)
+    if controller_ss.nstates and theta0 != 0.0 and abs(np.linalg.det(Ac)) > 1e-12 * max(1.0, np.abs(Ac).max()):
+        settled = -np.linalg.solve(Ac, Bc) * theta0
+    controller_state = np.concatenate([settled, np.zeros(feedback_path.nstates - controller_ss.nstates)])
+    x = np.concatenate([x0, controller_state])
     response = ct.initial_response(closed, T=T, X0=x)
     theta = np.asarray(response.outputs, float)
-    u = -np.asarray(ct.forced_response(feedback_path, T=T, U=theta).outputs, float)
-    # The feedback path starts at rest, so its response to theta is the command.
+    u = -np.asarray(ct.forced_response(feedback_path, T=T, U=theta, X0=controller_state).outputs, float)
     return ct.TimeResponseData(T, np.vstack([theta, u]), output_labels=["theta", "u"], title="continuous loop",
                                issiso=False)
 
@@ -359,7 +371,9 @@ def actuator_limit_sweep(plant: ct.LTI, gains, delay: float = 0.0, pade_order: i
     Returns
     -------
     pandas.DataFrame
-        Columns ``kp``, ``stable``, ``bandwidth`` (rad/s), ``su_peak``.
+        Columns ``kp``, ``stable``, ``bandwidth`` (rad/s: NaN if ``|T|`` never
+        reaches -3 dB, infinite if it is still above at the top of the
+        frequency grid) and ``su_peak`` (over the grid).
     """
     import pandas as pd
 
@@ -371,8 +385,12 @@ def actuator_limit_sweep(plant: ct.LTI, gains, delay: float = 0.0, pade_order: i
         loop = kp * G
         T = np.abs(loop / (1 + loop))
         su = np.abs(kp / (1 + loop))
-        above = np.flatnonzero(T >= 1 / np.sqrt(2))
-        bandwidth = float(w[above[-1]]) if len(above) else float("nan")
+        level = 1 / np.sqrt(2)
+        if T[-1] >= level:
+            bandwidth = float("inf")  # still above -3 dB at the top of the grid
+        else:
+            falling = crossings(w, T, level)
+            bandwidth = float(falling[-1]) if len(falling) else float("nan")
         poles = ct.feedback(kp * delayed, 1).poles()
         rows.append({"kp": kp, "stable": bool(np.all(poles.real < 0)), "bandwidth": bandwidth,
                      "su_peak": float(su.max())})

@@ -1,0 +1,348 @@
+"""The book's plot helpers (:mod:`pendulab.plotting`): structure, not pixels.
+
+Each function is checked for the figure it builds (axes, lines, labels, legend entries, the
+data on the lines) and for drawing without any warning.
+"""
+
+from __future__ import annotations
+
+import warnings
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib as mpl  # noqa: E402
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+import pytest  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
+
+from pendulab import plotting  # noqa: E402
+
+
+@pytest.fixture(autouse=True)
+def _isolated_figures():
+    """Keep the global style and open figures from leaking into other tests."""
+    with mpl.rc_context():
+        yield
+    plt.close("all")
+
+
+@pytest.fixture
+def no_warnings():
+    """Record every warning raised in the test and fail if there is any."""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        yield caught
+    assert [str(w.message) for w in caught] == []
+
+
+def draw(fig):
+    """Render the figure (layout engines and legends only run on draw)."""
+    fig.canvas.draw()
+    return fig
+
+
+def legend_labels(legend):
+    return [text.get_text() for text in legend.get_texts()]
+
+
+def visible_axes(fig):
+    return [ax for ax in fig.axes if ax.get_visible()]
+
+
+# =========================================================================== style and figure
+def test_use_style_applies_the_style_and_is_idempotent(no_warnings):
+    mpl.rcdefaults()
+    plotting.use_style()
+    first = {key: mpl.rcParams[key] for key in plotting.STYLE}
+    plotting.use_style()
+    second = {key: mpl.rcParams[key] for key in plotting.STYLE}
+    assert first == second
+    assert mpl.rcParams["axes.grid"] is True
+    assert mpl.rcParams["axes.spines.top"] is False
+    assert list(mpl.rcParams["figure.figsize"]) == [7.0, 3.6]
+    assert mpl.rcParams["svg.hashsalt"] == "pendulab"
+
+
+def test_figure_returns_figure_and_axes(no_warnings):
+    fig, axes = plotting.figure(2, 3)
+    assert isinstance(fig, Figure)
+    assert np.shape(axes) == (2, 3)
+    assert len(fig.axes) == 6
+    assert fig.get_layout_engine() is not None  # constrained by default
+    fig, ax = plotting.figure(figsize=(4.0, 2.0))
+    assert tuple(fig.get_size_inches()) == (4.0, 2.0)
+    assert len(fig.axes) == 1
+    # The style is in force after figure().
+    assert mpl.rcParams["lines.linewidth"] == plotting.STYLE["lines.linewidth"]
+
+
+# =========================================================================== plot_series
+def test_plot_series_lines_labels_and_degrees(no_warnings):
+    fig, ax = plotting.figure()
+    t = np.linspace(0.0, 2.0, 201)
+    series = {"measured": 0.1 * np.sin(t), "model": 0.1 * np.cos(t), "report": 0.05 * t}
+    returned = plotting.plot_series(ax, t, series)
+    draw(fig)
+    assert returned is ax
+    lines = ax.get_lines()
+    assert [line.get_label() for line in lines] == list(series)
+    for line, values in zip(lines, series.values()):
+        np.testing.assert_allclose(line.get_xdata(), t)
+        np.testing.assert_allclose(line.get_ydata(), np.rad2deg(values))
+    assert ax.get_xlabel() == "time (s)"
+    assert ax.get_ylabel() == "angle (deg)"
+    assert legend_labels(ax.get_legend()) == list(series)
+    # The first series is styled as the recording: thicker and translucent.
+    assert lines[0].get_linewidth() > lines[1].get_linewidth()
+    assert lines[0].get_alpha() is not None and lines[0].get_alpha() < 1
+    assert lines[2].get_linestyle() == "--"
+
+
+def test_plot_series_in_radians_without_legend(no_warnings):
+    fig, ax = plotting.figure()
+    t = np.arange(5.0)
+    plotting.plot_series(ax, t, {"a": [0.0, 1.0, 2.0, 3.0, 4.0]}, degrees=False, legend=False,
+                         ylabel="command (rad)")
+    draw(fig)
+    np.testing.assert_allclose(ax.get_lines()[0].get_ydata(), [0, 1, 2, 3, 4])
+    assert ax.get_legend() is None
+    assert ax.get_ylabel() == "command (rad)"
+
+
+def test_plot_series_styles_cycle_after_five_series(no_warnings):
+    fig, ax = plotting.figure()
+    t = np.arange(3.0)
+    plotting.plot_series(ax, t, {f"s{i}": np.full(3, float(i)) for i in range(7)}, degrees=False)
+    lines = ax.get_lines()
+    assert len(lines) == 7
+    assert lines[5].get_color() == lines[0].get_color()
+    assert lines[6].get_linestyle() == lines[1].get_linestyle()
+
+
+def test_plot_series_xlim_sets_y_limits_from_visible_data(no_warnings):
+    fig, ax = plotting.figure()
+    t = np.linspace(0.0, 10.0, 1001)
+    # Large values outside the window must not set the y-limits.
+    a = np.where(t < 2.0, 100.0, np.sin(t))
+    b = np.where(t > 8.0, -100.0, 0.5 * np.cos(t))
+    plotting.plot_series(ax, t, {"a": a, "b": b}, degrees=False, xlim=(3.0, 6.0))
+    draw(fig)
+    assert ax.get_xlim() == pytest.approx((3.0, 6.0))
+    inside = (t >= 3.0) & (t <= 6.0)
+    low = min(a[inside].min(), b[inside].min())
+    high = max(a[inside].max(), b[inside].max())
+    span = high - low
+    bottom, top = ax.get_ylim()
+    # The visible data fit, with a small margin; the +/-100 outside the window are ignored.
+    assert low - 0.2 * span < bottom < low
+    assert high < top < high + 0.2 * span
+
+
+def test_plot_series_xlim_of_a_flat_signal_still_gives_a_valid_range(no_warnings):
+    fig, ax = plotting.figure()
+    t = np.linspace(0.0, 1.0, 11)
+    plotting.plot_series(ax, t, {"flat": np.full(11, 0.25)}, degrees=False, xlim=(0.2, 0.8))
+    draw(fig)
+    low, high = ax.get_ylim()
+    assert low < 0.25 < high
+
+
+# =========================================================================== plot_response_grid
+def _panels(n):
+    t = np.linspace(0.0, 3.0, 301)
+    return [{"title": f"panel {i}", "t": t,
+             "series": {"recording": 0.01 * i * np.sin(t), "model": 0.01 * i * np.cos(t)},
+             **({"xlim": (1.0, 2.0)} if i == 1 else {})} for i in range(n)]
+
+
+def test_plot_response_grid(no_warnings):
+    fig = plotting.plot_response_grid(_panels(3), ncols=2)
+    draw(fig)
+    assert isinstance(fig, Figure)
+    assert len(fig.axes) == 4
+    shown = visible_axes(fig)
+    assert len(shown) == 3
+    assert [ax.get_title() for ax in shown] == ["panel 0", "panel 1", "panel 2"]
+    assert all(len(ax.get_lines()) == 2 for ax in shown)
+    assert all(ax.get_legend() is None for ax in shown)
+    assert len(fig.legends) == 1 and legend_labels(fig.legends[0]) == ["recording", "model"]
+    assert shown[1].get_xlim() == pytest.approx((1.0, 2.0))
+    assert tuple(fig.get_size_inches()) == pytest.approx((7.0, 2.6 * 2))
+
+
+def test_plot_response_grid_one_column(no_warnings):
+    fig = plotting.plot_response_grid(_panels(2), ncols=1, height=2.0, degrees=False, ylabel="rad")
+    draw(fig)
+    assert len(fig.axes) == 2 and len(visible_axes(fig)) == 2
+    assert all(ax.get_ylabel() == "rad" for ax in fig.axes)
+    np.testing.assert_allclose(fig.axes[1].get_lines()[0].get_ydata(), 0.01 * np.sin(np.linspace(0, 3, 301)))
+    assert tuple(fig.get_size_inches()) == pytest.approx((7.0, 4.0))
+
+
+# =========================================================================== plot_noise_sensitivity
+def _sensitivity_frame(sample_times=None):
+    rows = []
+    estimators = ["AR(2) least squares", "AR(2) instrumental variables", "damped-sinusoid fit"]
+    for ts in sample_times or [None]:
+        for level in (0.0, 1e-3, 2e-3):
+            for e, name in enumerate(estimators):
+                for repetition in range(2):
+                    row = {"noise_std": level, "estimator": name, "repetition": repetition,
+                           "natural_frequency": 7.0 + e * level * 100 + repetition * 0.01,
+                           "damping_ratio": 0.02 + e * level}
+                    if ts is not None:
+                        row["sample_time"] = ts
+                    rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def test_plot_noise_sensitivity_one_panel(no_warnings):
+    frame = _sensitivity_frame()
+    fig = plotting.plot_noise_sensitivity(frame, truth=7.0)
+    draw(fig)
+    assert len(fig.axes) == 1
+    ax = fig.axes[0]
+    lines = ax.get_lines()
+    assert len(lines) == 3 + 1  # one median line per estimator and the truth
+    assert [line.get_label() for line in lines[:3]] == list(frame["estimator"].unique())
+    # x in degrees; y the median over repetitions.
+    np.testing.assert_allclose(lines[0].get_xdata(), np.rad2deg([0.0, 1e-3, 2e-3]))
+    np.testing.assert_allclose(lines[2].get_ydata(), 7.0 + 2 * np.array([0.0, 1e-3, 2e-3]) * 100 + 0.005)
+    assert len(ax.collections) == 3  # min-max bands
+    assert ax.get_ylabel() == "natural frequency (rad/s)"
+    assert ax.get_xlabel() == "sensor noise std (deg)"
+    assert len(fig.legends) == 1
+    assert legend_labels(fig.legends[0]) == list(frame["estimator"].unique()) + ["noise-free value"]
+
+
+def test_plot_noise_sensitivity_panels_by_sample_time(no_warnings):
+    frame = _sensitivity_frame([0.01, 0.005])
+    fig = plotting.plot_noise_sensitivity(frame, quantity="damping_ratio", ylabel="damping ratio")
+    draw(fig)
+    assert len(fig.axes) == 2
+    assert sorted(ax.get_title() for ax in fig.axes) == ["Ts = 10 ms", "Ts = 5 ms"]
+    assert all(len(ax.get_lines()) == 3 for ax in fig.axes)  # no truth line
+    assert fig.axes[0].get_ylabel() == "damping ratio"
+    assert legend_labels(fig.legends[0]) == list(frame["estimator"].unique())
+
+
+# =========================================================================== plot_local_damping
+def test_plot_local_damping(no_warnings):
+    frame = pd.DataFrame({"time": [1.0, 2.0, 3.0], "amplitude": [0.3, 0.2, 0.1],
+                          "damping_ratio": [0.03, 0.02, 0.012]})
+    fig = plotting.plot_local_damping(frame, {"free-response fit": 0.02, "report": 0.0228})
+    draw(fig)
+    assert len(fig.axes) == 1
+    ax = fig.axes[0]
+    lines = ax.get_lines()
+    assert len(lines) == 3
+    np.testing.assert_allclose(lines[0].get_xdata(), np.rad2deg([0.3, 0.2, 0.1]))
+    np.testing.assert_allclose(lines[0].get_ydata(), [0.03, 0.02, 0.012])
+    np.testing.assert_allclose(lines[1].get_ydata(), [0.02, 0.02])
+    assert ax.get_xscale() == "log"
+    assert ax.get_xlabel() == "swing amplitude (deg)" and ax.get_ylabel() == "damping ratio"
+    assert legend_labels(fig.legends[0]) == ["recording, peak to peak", "free-response fit", "report"]
+
+
+def test_plot_local_damping_with_curves(no_warnings):
+    frame = pd.DataFrame({"time": [1.0, 2.0], "amplitude": [0.3, 0.2], "damping_ratio": [0.03, 0.02]})
+    amplitudes = np.array([0.1, 0.2, 0.4])
+    fig = plotting.plot_local_damping(frame, {"constant": 0.02},
+                                      curves={"truth": (amplitudes, 0.01 + 0.05 * amplitudes)})
+    draw(fig)
+    lines = fig.axes[0].get_lines()
+    assert len(lines) == 3
+    np.testing.assert_allclose(lines[2].get_xdata(), np.rad2deg(amplitudes))
+    np.testing.assert_allclose(lines[2].get_ydata(), 0.01 + 0.05 * amplitudes)
+    assert legend_labels(fig.legends[0]) == ["recording, peak to peak", "constant", "truth"]
+
+
+def test_plot_local_damping_without_lines(no_warnings):
+    frame = pd.DataFrame({"time": [1.0, 2.0], "amplitude": [0.3, 0.2], "damping_ratio": [0.03, 0.02]})
+    fig = plotting.plot_local_damping(frame)
+    draw(fig)
+    assert len(fig.axes[0].get_lines()) == 1
+    assert legend_labels(fig.legends[0]) == ["recording, peak to peak"]
+
+
+# =========================================================================== plot_bode
+def test_plot_bode(no_warnings):
+    w = np.logspace(-1, 2, 200)
+    s = 1j * w
+    responses = {"first order": 1 / (s + 1), "delayed": np.exp(-0.1 * s) / (s + 1)}
+    fig = plotting.plot_bode(w, responses, marks={"crossover": [1.0, 10.0], "limit": 5.0})
+    draw(fig)
+    assert len(fig.axes) == 2
+    top, bottom = fig.axes
+    assert top.get_xscale() == "log" and bottom.get_xscale() == "log"
+    assert top.get_ylabel() == "magnitude (dB)" and bottom.get_ylabel() == "phase (deg)"
+    assert bottom.get_xlabel() == "frequency (rad/s)"
+    # 2 responses + the 0 dB line + 3 marks on top; 2 responses + 3 marks below.
+    assert len(top.get_lines()) == 2 + 1 + 3
+    assert len(bottom.get_lines()) == 2 + 3
+    np.testing.assert_allclose(top.get_lines()[0].get_ydata(), -10 * np.log10(1 + w**2), rtol=1e-12)
+    # Unwrapped phase of the delayed response: -atan(w) - 0.1 w, in degrees (beyond -180 at the top).
+    np.testing.assert_allclose(bottom.get_lines()[1].get_ydata(), np.rad2deg(-np.arctan(w) - 0.1 * w), atol=1e-9)
+    assert bottom.get_lines()[1].get_ydata().min() < -180
+    # Each mark is labelled once in the legend.
+    assert legend_labels(top.get_legend()) == ["first order", "delayed", "crossover", "limit"]
+
+
+def test_plot_bode_wrapped_phase(no_warnings):
+    w = np.logspace(-1, 2, 200)
+    response = np.exp(-0.1j * w) / (1j * w + 1)
+    fig = plotting.plot_bode(w, {"delayed": response}, phase_wrap=True)
+    draw(fig)
+    phase = fig.axes[1].get_lines()[0].get_ydata()
+    assert phase.min() >= -180 and phase.max() < 180
+    expected = (np.rad2deg(-np.arctan(w) - 0.1 * w) + 180) % 360 - 180
+    np.testing.assert_allclose(phase, expected, atol=1e-9)
+
+
+# =========================================================================== plot_root_locus
+def test_plot_root_locus(no_warnings):
+    gains = np.linspace(0, 10, 50)
+    # s^2 + 2 s + k = 0: two branches, meeting at -1 then going vertical.
+    loci = np.array([np.roots([1, 2, k]) for k in gains])
+    fig = plotting.plot_root_locus(loci, poles=[0.0, -2.0], zeros=[], marked={"k = 5": np.roots([1, 2, 5])},
+                                   xlim=(-3, 1), ylim=(-4, 4))
+    draw(fig)
+    assert len(fig.axes) == 1
+    ax = fig.axes[0]
+    # 2 branches, poles, zeros, one marked set, and the two axis lines.
+    assert len(ax.get_lines()) == 2 + 1 + 1 + 1 + 2
+    np.testing.assert_allclose(ax.get_lines()[2].get_xdata(), [0.0, -2.0])
+    assert ax.get_lines()[2].get_marker() == "x"
+    assert ax.get_xlim() == pytest.approx((-3, 1)) and ax.get_ylim() == pytest.approx((-4, 4))
+    assert legend_labels(ax.get_legend()) == ["open-loop poles", "zeros", "k = 5"]
+    assert ax.get_xlabel() == "real part (1/s)"
+
+
+# =========================================================================== plot_xy
+def test_plot_xy(no_warnings):
+    x = np.array([1.0, 10.0, 100.0])
+    fig = plotting.plot_xy(x, {"a": [1.0, 2.0, 3.0], "b": [3.0, 2.0, 1.0]}, xlabel="kp", ylabel="peak",
+                           logx=True, logy=True, hlines={"limit": 2.5}, vlines={"max": 50.0}, markers=True)
+    draw(fig)
+    assert len(fig.axes) == 1
+    ax = fig.axes[0]
+    assert len(ax.get_lines()) == 4
+    assert ax.get_xscale() == "log" and ax.get_yscale() == "log"
+    assert ax.get_xlabel() == "kp" and ax.get_ylabel() == "peak"
+    assert ax.get_lines()[0].get_marker() == "o"
+    np.testing.assert_allclose(ax.get_lines()[2].get_ydata(), [2.5, 2.5])
+    np.testing.assert_allclose(ax.get_lines()[3].get_xdata(), [50.0, 50.0])
+    assert legend_labels(ax.get_legend()) == ["a", "b", "limit", "max"]
+
+
+def test_plot_xy_linear_without_markers(no_warnings):
+    fig = plotting.plot_xy([0.0, 1.0], {"a": [0.0, 1.0]}, xlabel="x", ylabel="y")
+    draw(fig)
+    ax = fig.axes[0]
+    assert ax.get_xscale() == "linear" and ax.get_yscale() == "linear"
+    assert len(ax.get_lines()) == 1
+    assert ax.get_lines()[0].get_marker() in ("None", "", None)
