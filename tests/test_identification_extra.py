@@ -15,7 +15,6 @@ import control as ct
 import numpy as np
 import pandas as pd
 import pytest
-from scipy.optimize import brentq
 
 import pendulab
 from conftest import NOISE_SD, servo_recording

@@ -571,7 +571,7 @@ def test_stability_table_skips_zoh_for_an_unfiltered_derivative():
 def test_simulate_tap_recovers_a_known_strength():
     from pendulab.controllers import PID
     from pendulab.simulation import simulate_tap
-    from pendulab.published import get, lab_report_transfer_function
+    from pendulab.published import get
     from pendulab.plants import full_plant_ss
 
     K = get("plant.numerator").value / get("servo.gain").value
