@@ -27,7 +27,7 @@ from pathlib import Path
 import numpy as np
 
 from .data import RecordingError, find_step, load_recording, require_oscillation, sampling_summary
-from .identification import identify_pendulum, identify_plant, identify_servo
+from .servo_pendulum.identification import identify_pendulum, identify_plant, identify_servo
 
 __all__ = ["main", "build_parser"]
 
@@ -44,14 +44,18 @@ def _pendulum(args) -> int:
     c1, c2 = result.ar_coefficients
     fit = result.fit
     print(f"pendulum free response: {result.source} (Ts = {result.sample_time:g} s)")
-    print(f"  natural frequency  {fit.natural_frequency:.4f} +/- {fit.natural_frequency_std:.4f} rad/s"
-          "   (damped-sinusoid fit)")
+    print(
+        f"  natural frequency  {fit.natural_frequency:.4f} +/- {fit.natural_frequency_std:.4f} rad/s"
+        "   (damped-sinusoid fit)"
+    )
     print(f"  damping ratio      {fit.damping_ratio:.5f} +/- {fit.damping_ratio_std:.5f}")
     print(f"  continuous poles   {_format_pole(fit.poles[0])}, {_format_pole(fit.poles[1])} rad/s")
     print(f"  report's AR(2) least squares: [-a, -b] = [{c1:.5f}, {c2:.5f}]")
     print(f"    discrete poles   {_format_pole(result.ar_discrete_poles[0])}")
-    print(f"    continuous poles {_format_pole(result.ar_continuous_poles[0])} rad/s"
-          "  (biased by sensor noise; see chapter 1)")
+    print(
+        f"    continuous poles {_format_pole(result.ar_continuous_poles[0])} rad/s"
+        "  (biased by sensor noise; see chapter 1)"
+    )
     return 0
 
 
@@ -63,13 +67,21 @@ def _servo(args) -> int:
     print(f"servo: {len(result.steps)} step recording(s)")
     for s in result.steps:
         print(f"  {s.source}: u step {s.step.amplitude:+.4f} rad at {s.step.time:g} s")
-        print(f"    critically damped fit  p = {s.critical.pole:.4f} rad/s, gamma = {s.critical.gain:.3f}, "
-              f"DC gain = {s.critical.dc_gain:.4f}, dead time = {s.critical.delay:.4f} s")
-        print(f"    free two-pole fit      poles {_format_pole(s.free.poles[0])}, "
-              f"overshoot {s.free.overshoot:.2f} %")
-        print(f"    settling-time rule     t_s = {s.settling.settling_time:.3f} s -> p = -4/t_s = "
-              f"{s.settling.pole:.3f} rad/s")
-    print(f"  average: p = {result.pole:.4f} rad/s, gamma = {result.gain:.3f}, DC gain = {result.dc_gain:.4f}")
+        print(
+            f"    critically damped fit  p = {s.critical.pole:.4f} rad/s, gamma = {s.critical.gain:.3f}, "
+            f"DC gain = {s.critical.dc_gain:.4f}, dead time = {s.critical.delay:.4f} s"
+        )
+        print(
+            f"    free two-pole fit      poles {_format_pole(s.free.poles[0])}, "
+            f"overshoot {s.free.overshoot:.2f} %"
+        )
+        print(
+            f"    settling-time rule     t_s = {s.settling.settling_time:.3f} s -> p = -4/t_s = "
+            f"{s.settling.pole:.3f} rad/s"
+        )
+    print(
+        f"  average: p = {result.pole:.4f} rad/s, gamma = {result.gain:.3f}, DC gain = {result.dc_gain:.4f}"
+    )
     print(f"  worst dead time: {result.delay:.4f} s")
     return 0
 
@@ -77,8 +89,15 @@ def _servo(args) -> int:
 def _plant(args) -> int:
     pendulum = identify_pendulum(load_recording(args.pendulum, "pendulum"))
     servo = identify_servo([load_recording(f, "servo") for f in args.servo])
-    a1, a0 = pendulum.ar_denominator if args.ar else pendulum.denominator
-    result = identify_plant([load_recording(f, "plant") for f in args.plant], servo.gain, servo.pole, a1, a0)
+    wn, zeta = (
+        pendulum.ar_natural_frequency_and_damping
+        if args.ar
+        else (pendulum.natural_frequency, pendulum.damping_ratio)
+    )
+    result = identify_plant(
+        [load_recording(f, "plant") for f in args.plant], servo.gain, servo.pole, wn, zeta
+    )
+    a1, a0 = result.pendulum_a1, result.pendulum_a0
     summary = {
         "plant_gain": result.plant_gain,
         "numerator_gain": result.numerator_gain,
@@ -122,7 +141,7 @@ def _check(args) -> int:
 
 
 def _synthesize(args) -> int:
-    from .synthesis import write_reference_data
+    from .servo_pendulum.experiments import write_reference_data
 
     for path in write_reference_data(args.folder):
         print(f"wrote {path}")
@@ -131,7 +150,9 @@ def _synthesize(args) -> int:
 
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser (exposed for documentation and tests)."""
-    parser = argparse.ArgumentParser(prog="python -m pendulab", description=__doc__.split("\n\n")[0])
+    parser = argparse.ArgumentParser(
+        prog="python -m pendulab", description=__doc__.split("\n\n")[0]
+    )
     commands = parser.add_subparsers(dest="command", required=True)
 
     identify = commands.add_parser("identify", help="identify a part of the plant from recordings")
@@ -148,7 +169,9 @@ def build_parser() -> argparse.ArgumentParser:
     plant.add_argument("--pendulum", required=True, help="free response (t, theta)")
     plant.add_argument("--servo", nargs="+", required=True, help="servo steps (t, u, phi)")
     plant.add_argument("--plant", nargs="+", required=True, help="full-plant steps (t, u, theta)")
-    plant.add_argument("--ar", action="store_true", help="use the AR(2) pendulum poles, as the report does")
+    plant.add_argument(
+        "--ar", action="store_true", help="use the AR(2) pendulum poles, as the report does"
+    )
     plant.add_argument("--json", action="store_true", help="print one JSON object")
     plant.set_defaults(handler=_plant)
 
@@ -177,8 +200,10 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     except FloatingPointError as error:
         files = [str(f) for f in _input_files(args)]
-        print(f"error: {', '.join(files) or 'input'}: numerical failure ({error}); check the recordings",
-              file=sys.stderr)
+        print(
+            f"error: {', '.join(files) or 'input'}: numerical failure ({error}); check the recordings",
+            file=sys.stderr,
+        )
         return 2
 
 

@@ -16,12 +16,16 @@ microcontroller runs, with output saturation and integrator clamping.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Protocol, runtime_checkable
 
 import control as ct
 import numpy as np
+from scipy.signal import bilinear
 
 __all__ = [
     "METHODS",
+    "DiscreteController",
+    "Controller",
     "PID",
     "DiscretePID",
     "difference_equation",
@@ -34,11 +38,50 @@ METHODS = ("backward_diff", "tustin", "zoh")
 
 def _check_method(method: str) -> str:
     if method not in METHODS:
-        raise ValueError(f"unknown discretization method {method!r}; expected one of {', '.join(METHODS)}")
+        raise ValueError(
+            f"unknown discretization method {method!r}; expected one of {', '.join(METHODS)}"
+        )
     return method
 
 
-def _substitute(num: np.ndarray, den: np.ndarray, a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+@runtime_checkable
+class DiscreteController(Protocol):
+    """What a sampled loop needs of a controller: a sample time, a reset and one update per sample.
+
+    :class:`DiscretePID` satisfies it; so can any other implementation (for
+    example a fractional-order controller with a short memory).
+    """
+
+    sample_time: float
+
+    def reset(self) -> None:
+        """Return to the initial state (zero memory)."""
+
+    def update(self, error: float) -> float:
+        """Take the error ``e[k]`` and return the command ``u[k]``."""
+
+
+@runtime_checkable
+class Controller(Protocol):
+    """A continuous-time controller design: a name, a frequency response and a sampled implementation.
+
+    :class:`PID` satisfies it.
+    """
+
+    @property
+    def name(self) -> str:
+        """A short label, e.g. ``"PID"``."""
+
+    def frequency_response(self, omega) -> ct.FrequencyResponseData:
+        """``C(j omega)`` at the given frequencies (rad/s)."""
+
+    def implementation(self, sample_time: float, method: str) -> DiscreteController:
+        """The difference equations that run at sample time ``sample_time`` (s)."""
+
+
+def _substitute(
+    num: np.ndarray, den: np.ndarray, a: np.ndarray, b: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
     """``N(s)/D(s)`` with ``s = a(z)/b(z)``, as polynomials in ``z`` (highest power first)."""
     degree = max(len(num), len(den)) - 1
 
@@ -46,7 +89,9 @@ def _substitute(num: np.ndarray, den: np.ndarray, a: np.ndarray, b: np.ndarray) 
         # Multiply through by b(z)**degree: s**k -> a**k b**(degree - k).
         result = np.zeros(1)
         for k, coefficient in enumerate(poly[::-1]):  # coefficient of s**k
-            result = np.polyadd(result, coefficient * np.polymul(_power(a, k), _power(b, degree - k)))
+            result = np.polyadd(
+                result, coefficient * np.polymul(_power(a, k), _power(b, degree - k))
+            )
         return result
 
     return transform(np.asarray(num, float)), transform(np.asarray(den, float))
@@ -75,14 +120,16 @@ class PID:
         Time constant ``Tf`` of the derivative filter ``kd s / (Tf s + 1)`` (s);
         0 for an unfiltered derivative.
     output_limit : float or None
-        Symmetric saturation of the command (rad); the servo accepts +/- pi/3.
+        Symmetric saturation of the command (same unit as the command);
+        ``None`` (the default) for none. The servo-pendulum's limit is
+        :data:`pendulab.servo_pendulum.models.COMMAND_LIMIT`.
     """
 
     kp: float = 0.0
     ki: float = 0.0
     kd: float = 0.0
     derivative_filter: float = 0.0
-    output_limit: float | None = np.pi / 3
+    output_limit: float | None = None
 
     def __post_init__(self):
         if self.derivative_filter < 0:
@@ -110,7 +157,9 @@ class PID:
         if self.ki:
             num = np.polyadd(num, self.ki * np.array([Tf, 1.0] if self.kd else [1.0]))
         if self.kd:
-            num = np.polyadd(num, self.kd * np.polymul([1.0, 0.0], [1.0, 0.0] if self.ki else [1.0]))
+            num = np.polyadd(
+                num, self.kd * np.polymul([1.0, 0.0], [1.0, 0.0] if self.ki else [1.0])
+            )
         return ct.tf(_trim(num), _trim(den), inputs="e", outputs="u", name=self.name)
 
     def discretize(self, sample_time: float, method: str = "tustin") -> ct.TransferFunction:
@@ -124,25 +173,64 @@ class PID:
         _check_method(method)
         continuous = self.transfer_function()
         if not self.ki and not self.kd:
-            return ct.tf([self.kp], [1.0], sample_time, inputs="e", outputs="u", name=f"{self.name} ({method})")
+            return ct.tf(
+                [self.kp],
+                [1.0],
+                sample_time,
+                inputs="e",
+                outputs="u",
+                name=f"{self.name} ({method})",
+            )
         if self.is_proper:
             # sample_system goes through a state-space realization; minreal (on a transfer
             # function, so no slycot needed) removes the pole-zero pairs that adds.
-            discrete = ct.minreal(ct.sample_system(continuous, sample_time, method=method), verbose=False)
-            return ct.tf(discrete.num[0][0], discrete.den[0][0], sample_time, inputs="e", outputs="u",
-                         name=f"{self.name} ({method})")
+            discrete = ct.minreal(
+                ct.sample_system(continuous, sample_time, method=method), verbose=False
+            )
+            return ct.tf(
+                discrete.num[0][0],
+                discrete.den[0][0],
+                sample_time,
+                inputs="e",
+                outputs="u",
+                name=f"{self.name} ({method})",
+            )
         if method == "zoh":
-            raise ValueError("an unfiltered derivative has no zero-order-hold equivalent; "
-                             "add a derivative filter (derivative_filter > 0)")
-        if method == "backward_diff":
-            a, b = np.array([1.0, -1.0]), np.array([sample_time, 0.0])
+            raise ValueError(
+                "an unfiltered derivative has no zero-order-hold equivalent; "
+                "add a derivative filter (derivative_filter > 0)"
+            )
+        num, den = continuous.num[0][0], continuous.den[0][0]
+        if method == "tustin":
+            num, den = bilinear(num, den, fs=1.0 / sample_time)
         else:
-            a, b = np.array([2.0, -2.0]), np.array([sample_time, sample_time])
-        num, den = _substitute(continuous.num[0][0], continuous.den[0][0], a, b)
-        return ct.tf(num / den[0], den / den[0], sample_time, inputs="e", outputs="u",
-                     name=f"{self.name} ({method})")
+            # scipy and python-control discretize only proper systems by backward
+            # difference; substitute s = (z - 1) / (Ts z) in the polynomials instead.
+            num, den = _substitute(num, den, np.array([1.0, -1.0]), np.array([sample_time, 0.0]))
+        return ct.tf(
+            num / den[0],
+            den / den[0],
+            sample_time,
+            inputs="e",
+            outputs="u",
+            name=f"{self.name} ({method})",
+        )
 
-    def implementation(self, sample_time: float, method: str = "tustin") -> "DiscretePID":
+    def frequency_response(self, omega) -> ct.FrequencyResponseData:
+        """``C(j omega)`` of the continuous design.
+
+        Parameters
+        ----------
+        omega : array_like
+            Frequencies (rad/s).
+
+        Returns
+        -------
+        control.FrequencyResponseData
+        """
+        return self.transfer_function().frequency_response(np.asarray(omega, dtype=float))
+
+    def implementation(self, sample_time: float, method: str = "tustin") -> DiscretePID:
         """The stateful discrete controller (see :class:`DiscretePID`)."""
         return DiscretePID(self, sample_time, method)
 
@@ -150,7 +238,7 @@ class PID:
 def _trim(poly) -> np.ndarray:
     poly = np.atleast_1d(np.asarray(poly, dtype=float))
     nonzero = np.flatnonzero(poly)
-    return poly[nonzero[0]:] if len(nonzero) else np.zeros(1)
+    return poly[nonzero[0] :] if len(nonzero) else np.zeros(1)
 
 
 class DiscretePID:
@@ -187,7 +275,9 @@ class DiscretePID:
         self.method = _check_method(method)
         Ts, Tf, kd = self.sample_time, pid.derivative_filter, pid.kd
         if method == "zoh" and kd and Tf == 0:
-            raise ValueError("an unfiltered derivative has no zero-order-hold equivalent; add a derivative filter")
+            raise ValueError(
+                "an unfiltered derivative has no zero-order-hold equivalent; add a derivative filter"
+            )
         if method == "backward_diff":
             self.alpha, self.beta = Tf / (Tf + Ts), kd / (Tf + Ts)
         elif method == "tustin":
@@ -292,7 +382,11 @@ def format_difference_equation(controller: ct.TransferFunction, digits: int = 6)
             return ""
         sign = "-" if coefficient < 0 else ("" if first else "+")
         index = "k" if lag == 0 else f"k-{lag}"
-        magnitude = "" if np.isclose(abs(coefficient), 1.0, rtol=0, atol=10.0**-digits) else f"{abs(coefficient):.{digits}g} "
+        magnitude = (
+            ""
+            if np.isclose(abs(coefficient), 1.0, rtol=0, atol=10.0**-digits)
+            else f"{abs(coefficient):.{digits}g} "
+        )
         return f"{' ' if not first else ''}{sign}{' ' if not first else ''}{magnitude}{signal}[{index}]"
 
     parts = []

@@ -27,6 +27,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from .signals import crossing_indices
+
 __all__ = [
     "COLUMNS",
     "Recording",
@@ -47,7 +49,6 @@ __all__ = [
     "load_recording",
     "guess_kind",
     "find_step",
-    "count_oscillations",
     "require_response",
     "require_samples",
     "require_oscillation",
@@ -157,7 +158,7 @@ class Recording:
     @classmethod
     def from_arrays(
         cls, source: str = "<arrays>", kind: str | None = None, **columns: np.ndarray
-    ) -> "Recording":
+    ) -> Recording:
         """Build and validate a recording from arrays, e.g. ``t=..., theta=...``."""
         frame = pd.DataFrame({k: np.asarray(v, dtype=float) for k, v in columns.items()})
         return _validate_frame(frame, source, kind, line_numbers=None)
@@ -240,7 +241,9 @@ def load_recording(path: str | Path, kind: str | None = None) -> Recording:
         text = raw.decode("utf-8-sig")
     except UnicodeDecodeError as error:
         line = raw[: error.start].count(b"\n") + 1
-        raise MalformedFileError(f"{path}: line {line}: not UTF-8 text (is it a CSV file?)") from None
+        raise MalformedFileError(
+            f"{path}: line {line}: not UTF-8 text (is it a CSV file?)"
+        ) from None
     if "\x00" in text:
         raise MalformedFileError(f"{path}: contains NUL bytes; not a CSV text file")
     lines = text.splitlines()
@@ -251,9 +254,13 @@ def load_recording(path: str | Path, kind: str | None = None) -> Recording:
     names = [name.strip() for name in header]
     duplicates = sorted({name for name in names if names.count(name) > 1})
     if duplicates:
-        raise ColumnError(f"{path}: line {content[0]}: duplicate column name(s) {', '.join(duplicates)}")
+        raise ColumnError(
+            f"{path}: line {content[0]}: duplicate column name(s) {', '.join(duplicates)}"
+        )
     try:
-        frame = pd.read_csv(io.StringIO(text), dtype=str, keep_default_na=False, skipinitialspace=True)
+        frame = pd.read_csv(
+            io.StringIO(text), dtype=str, keep_default_na=False, skipinitialspace=True
+        )
     except pd.errors.EmptyDataError:
         raise EmptyFileError(f"{path}: file is empty") from None
     except pd.errors.ParserError as error:
@@ -262,7 +269,7 @@ def load_recording(path: str | Path, kind: str | None = None) -> Recording:
     frame.columns = [str(c).strip() for c in frame.columns]
     if len(frame) == 0:
         raise EmptyFileError(f"{path}: header but no data rows")
-    line_numbers = np.array(content[1:1 + len(frame)]) if len(content) > len(frame) else None
+    line_numbers = np.array(content[1 : 1 + len(frame)]) if len(content) > len(frame) else None
     return _validate_frame(frame, str(path), kind, line_numbers)
 
 
@@ -275,7 +282,9 @@ def _validate_frame(
         if kind is None:
             # Report against the kind the header is closest to (case-insensitively).
             lower = {str(c).lower() for c in frame.columns}
-            closest = max(COLUMNS, key=lambda k: (sum(c in lower for c in COLUMNS[k]), -len(COLUMNS[k])))
+            closest = max(
+                COLUMNS, key=lambda k: (sum(c in lower for c in COLUMNS[k]), -len(COLUMNS[k]))
+            )
             _check_columns(frame, COLUMNS[closest], source, closest)
     required = COLUMNS[kind]
     _check_columns(frame, required, source, kind)
@@ -291,7 +300,9 @@ def _validate_frame(
             empty = stripped.eq("") | stripped.str.lower().isin(["nan", "na", "null", "none"])
             if empty.any():
                 i = int(np.flatnonzero(empty.to_numpy())[0])
-                raise MissingValueError(f"{source}: {where(i)}, column '{column}': missing value (empty or NaN)")
+                raise MissingValueError(
+                    f"{source}: {where(i)}, column '{column}': missing value (empty or NaN)"
+                )
             values = pd.to_numeric(stripped, errors="coerce")
             bad = values.isna().to_numpy()
             if bad.any():
@@ -305,7 +316,9 @@ def _validate_frame(
         bad = ~np.isfinite(values)
         if bad.any():
             i = int(np.flatnonzero(bad)[0])
-            raise MissingValueError(f"{source}: {where(i)}, column '{column}': value is NaN or infinite")
+            raise MissingValueError(
+                f"{source}: {where(i)}, column '{column}': value is NaN or infinite"
+            )
         numeric[column] = values
     frame = pd.DataFrame(numeric)
     sample_time = _check_time(frame["t"].to_numpy(), source, where)
@@ -330,7 +343,9 @@ def _check_columns(frame: pd.DataFrame, required, source: str, kind: str | None)
 
 def _check_time(t: np.ndarray, source: str, where) -> float:
     if len(t) < 3:
-        raise TooFewSamplesError(f"{source}: {len(t)} samples; at least 3 are needed to check the sampling")
+        raise TooFewSamplesError(
+            f"{source}: {len(t)} samples; at least 3 are needed to check the sampling"
+        )
     steps = np.diff(t)
     nonpositive = steps <= 0
     if nonpositive.any():
@@ -375,7 +390,9 @@ def find_step(recording: Recording, column: str = "u") -> StepEvent:
     deviation = np.abs(u - u[0])
     largest = float(deviation.max())
     if largest <= 1e-9 * max(1.0, abs(float(u[0]))):
-        raise NoStepError(f"{recording.source}: column '{column}': no step found (the command is constant at {u[0]:g})")
+        raise NoStepError(
+            f"{recording.source}: column '{column}': no step found (the command is constant at {u[0]:g})"
+        )
     index = int(np.argmax(deviation > 0.5 * largest))
     if index < 2:
         raise NoStepError(
@@ -383,7 +400,9 @@ def find_step(recording: Recording, column: str = "u") -> StepEvent:
             "record some time before the step)"
         )
     if len(u) - index < 2:
-        raise NoStepError(f"{recording.source}: column '{column}': the step is at the last sample; nothing recorded after it")
+        raise NoStepError(
+            f"{recording.source}: column '{column}': the step is at the last sample; nothing recorded after it"
+        )
     return StepEvent(
         time=float(recording.t[index]),
         index=index,
@@ -392,31 +411,12 @@ def find_step(recording: Recording, column: str = "u") -> StepEvent:
     )
 
 
-def count_oscillations(signal: np.ndarray) -> int:
-    """Count sign changes of ``signal`` about its final value, ignoring noise.
-
-    A hysteresis band of 10 % of the largest excursion keeps sensor noise near
-    the rest value from counting as crossings.
-    """
-    return len(_crossing_indices(signal))
-
-
-def _crossing_indices(signal: np.ndarray) -> np.ndarray:
-    """Indices where ``signal`` (rest value removed) changes sign, with hysteresis."""
-    x = np.asarray(signal, dtype=float)
-    tail = x[-max(1, len(x) // 10):]
-    x = x - float(np.median(tail))
-    band = 0.1 * float(np.max(np.abs(x)))
-    if band == 0.0:
-        return np.zeros(0, dtype=int)
-    outside = np.flatnonzero(np.abs(x) > band)
-    signs = np.sign(x[outside])
-    changes = np.flatnonzero(signs[1:] != signs[:-1]) + 1
-    return outside[changes]
-
-
-def require_oscillation(recording: Recording, column: str = "theta", minimum_crossings: int = 4,
-                        maximum_irregularity: float = 0.3) -> None:
+def require_oscillation(
+    recording: Recording,
+    column: str = "theta",
+    minimum_crossings: int = 4,
+    maximum_irregularity: float = 0.3,
+) -> None:
     """Raise :class:`NoOscillationError` unless ``column`` oscillates.
 
     It must cross its rest value at least ``minimum_crossings`` times, at
@@ -425,7 +425,7 @@ def require_oscillation(recording: Recording, column: str = "theta", minimum_cro
     pendulum at rest crosses often but irregularly; a free response crosses
     every half period.
     """
-    crossings = _crossing_indices(recording[column])
+    crossings = crossing_indices(recording[column])
     if len(crossings) < minimum_crossings:
         raise NoOscillationError(
             f"{recording.source}: column '{column}': no oscillation found "
@@ -450,7 +450,6 @@ def sampling_summary(recording: Recording, short: bool = False) -> str:
     )
 
 
-
 def require_response(recording: Recording, column: str, step: StepEvent) -> None:
     """Raise :class:`NoResponseError` unless ``column`` moves after the step.
 
@@ -461,7 +460,7 @@ def require_response(recording: Recording, column: str, step: StepEvent) -> None
     before = y[: step.index]
     rest = float(np.mean(before))
     spread = float(np.std(before)) if len(before) > 1 else 0.0
-    change = float(np.max(np.abs(y[step.index:] - rest)))
+    change = float(np.max(np.abs(y[step.index :] - rest)))
     threshold = max(6.0 * spread, 1e-6)
     if change <= threshold:
         raise NoResponseError(

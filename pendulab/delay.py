@@ -14,12 +14,20 @@ import numpy as np
 from scipy.linalg import expm
 
 __all__ = [
-    "delayed_step_response", "pade", "pade_phase_error", "pade_validity_frequency",
-    "crossover_limit", "design_delay", "delay_samples", "frequency_response",
+    "delayed_step_response",
+    "pade",
+    "pade_phase_error",
+    "pade_validity_frequency",
+    "crossover_limit",
+    "design_delay",
+    "delay_samples",
+    "frequency_response",
 ]
 
 
-def _step_increment(A: np.ndarray, B: np.ndarray, duration: float) -> tuple[np.ndarray, np.ndarray]:
+def _step_increment(
+    A: np.ndarray, B: np.ndarray, duration: float
+) -> tuple[np.ndarray, np.ndarray]:
     """Return ``(exp(A d), integral_0^d exp(A s) ds B)`` for a duration ``d`` (s)."""
     n = A.shape[0]
     augmented = np.zeros((n + 1, n + 1))
@@ -180,7 +188,9 @@ def delay_samples(delay: float, sample_time: float) -> int:
     """Whole samples of dead time, ``round(delay / Ts)``; raises if ``delay`` is not a multiple."""
     n = int(round(delay / sample_time))
     if abs(n * sample_time - delay) > 1e-9 * max(1.0, delay):
-        raise ValueError(f"a dead time of {delay:g} s is not a whole number of {sample_time:g} s samples")
+        raise ValueError(
+            f"a dead time of {delay:g} s is not a whole number of {sample_time:g} s samples"
+        )
     return n
 
 

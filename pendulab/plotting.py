@@ -11,12 +11,27 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 __all__ = [
-    "STYLE", "COLORS", "use_style", "figure", "plot_series", "plot_response_grid",
-    "plot_noise_sensitivity", "plot_local_damping", "plot_bode", "plot_root_locus", "plot_xy",
+    "STYLE",
+    "COLORS",
+    "use_style",
+    "figure",
+    "plot_series",
+    "plot_response_grid",
+    "plot_noise_sensitivity",
+    "plot_local_damping",
+    "plot_bode",
+    "plot_root_locus",
+    "plot_xy",
 ]
 
 #: Colours: measurement, our model, the report's model, extra.
-COLORS = {"measured": "0.45", "model": "#1f6fb4", "report": "#d1495b", "extra": "#2a9d8f", "truth": "#e9a13b"}
+COLORS = {
+    "measured": "0.45",
+    "model": "#1f6fb4",
+    "report": "#d1495b",
+    "extra": "#2a9d8f",
+    "truth": "#e9a13b",
+}
 
 STYLE = {
     "figure.figsize": (7.0, 3.6),
@@ -57,8 +72,16 @@ _SERIES_STYLES = [
 ]
 
 
-def plot_series(ax, t, series: dict, *, ylabel: str = "angle (deg)", degrees: bool = True,
-                xlim=None, legend: bool = True):
+def plot_series(
+    ax,
+    t,
+    series: dict,
+    *,
+    ylabel: str = "angle (deg)",
+    degrees: bool = True,
+    xlim=None,
+    legend: bool = True,
+):
     """Draw several signals against time; the first is styled as the measurement.
 
     Parameters
@@ -74,7 +97,12 @@ def plot_series(ax, t, series: dict, *, ylabel: str = "angle (deg)", degrees: bo
     scale = 180.0 / np.pi if degrees else 1.0
     t = np.asarray(t, float)
     for i, (label, values) in enumerate(series.items()):
-        ax.plot(t, scale * np.asarray(values, float), label=label, **_SERIES_STYLES[i % len(_SERIES_STYLES)])
+        ax.plot(
+            t,
+            scale * np.asarray(values, float),
+            label=label,
+            **_SERIES_STYLES[i % len(_SERIES_STYLES)],
+        )
     ax.set_xlabel("time (s)")
     ax.set_ylabel(ylabel)
     if xlim is not None:
@@ -90,8 +118,14 @@ def plot_series(ax, t, series: dict, *, ylabel: str = "angle (deg)", degrees: bo
     return ax
 
 
-def plot_response_grid(panels: list, *, ncols: int = 2, ylabel: str = "angle (deg)", degrees: bool = True,
-                       height: float = 2.6):
+def plot_response_grid(
+    panels: list,
+    *,
+    ncols: int = 2,
+    ylabel: str = "angle (deg)",
+    degrees: bool = True,
+    height: float = 2.6,
+):
     """A grid of :func:`plot_series` panels; returns the figure.
 
     Parameters
@@ -101,19 +135,30 @@ def plot_response_grid(panels: list, *, ncols: int = 2, ylabel: str = "angle (de
     """
     nrows = int(np.ceil(len(panels) / ncols))
     fig, axes = figure(nrows, ncols, figsize=(7.0, height * nrows), squeeze=False)
-    for ax, panel in zip(axes.flat, panels):
-        plot_series(ax, panel["t"], panel["series"], ylabel=ylabel, degrees=degrees,
-                    xlim=panel.get("xlim"), legend=False)
+    for ax, panel in zip(axes.flat, panels, strict=False):
+        plot_series(
+            ax,
+            panel["t"],
+            panel["series"],
+            ylabel=ylabel,
+            degrees=degrees,
+            xlim=panel.get("xlim"),
+            legend=False,
+        )
         ax.set_title(panel["title"])
-    for ax in list(axes.flat)[len(panels):]:
+    for ax in list(axes.flat)[len(panels) :]:
         ax.set_visible(False)
     handles, labels = axes.flat[0].get_legend_handles_labels()
     fig.legend(handles, labels, loc="outside lower center", ncols=len(labels))
     return fig
 
 
-def plot_noise_sensitivity(frame, truth: float | None = None, quantity: str = "natural_frequency",
-                           ylabel: str = "natural frequency (rad/s)"):
+def plot_noise_sensitivity(
+    frame,
+    truth: float | None = None,
+    quantity: str = "natural_frequency",
+    ylabel: str = "natural frequency (rad/s)",
+):
     """Estimates against sensor-noise level, one line per estimator (median, min-max band).
 
     ``frame`` is the output of :func:`pendulab.identification.noise_sensitivity`,
@@ -122,8 +167,8 @@ def plot_noise_sensitivity(frame, truth: float | None = None, quantity: str = "n
     groups = [(None, frame)] if "sample_time" not in frame else list(frame.groupby("sample_time"))
     fig, axes = figure(1, len(groups), figsize=(7.0, 3.6), sharey=True, squeeze=False)
     colors = [COLORS["report"], COLORS["extra"], COLORS["model"]]
-    for ax, (sample_time, part) in zip(axes.flat, groups):
-        for color, (name, rows) in zip(colors, part.groupby("estimator", sort=False)):
+    for ax, (sample_time, part) in zip(axes.flat, groups, strict=False):
+        for color, (name, rows) in zip(colors, part.groupby("estimator", sort=False), strict=False):
             stats = rows.groupby("noise_std")[quantity].agg(["median", "min", "max"])
             x = np.rad2deg(stats.index.to_numpy())
             ax.plot(x, stats["median"], "o-", color=color, label=name, ms=3)
@@ -146,12 +191,18 @@ def plot_local_damping(frame, lines: dict | None = None, curves: dict | None = N
     ``curves`` maps a label to ``(amplitudes in rad, damping ratios)``.
     """
     fig, ax = figure(figsize=(7.0, 3.6))
-    ax.plot(np.rad2deg(frame["amplitude"]), frame["damping_ratio"], "o", ms=3,
-            color=COLORS["measured"], label="recording, peak to peak")
+    ax.plot(
+        np.rad2deg(frame["amplitude"]),
+        frame["damping_ratio"],
+        "o",
+        ms=3,
+        color=COLORS["measured"],
+        label="recording, peak to peak",
+    )
     styles = [COLORS["model"], COLORS["report"], COLORS["extra"]]
-    for color, (label, value) in zip(styles, (lines or {}).items()):
+    for color, (label, value) in zip(styles, (lines or {}).items(), strict=False):
         ax.axhline(value, color=color, ls="--", label=label)
-    for (label, (x, y)), color in zip((curves or {}).items(), [COLORS["truth"], "0.3"]):
+    for (label, (x, y)), color in zip((curves or {}).items(), [COLORS["truth"], "0.3"], strict=False):
         ax.plot(np.rad2deg(np.asarray(x)), y, color=color, lw=1.6, label=label)
     ax.set_xscale("log")
     ax.set_xlabel("swing amplitude (deg)")
@@ -160,7 +211,9 @@ def plot_local_damping(frame, lines: dict | None = None, curves: dict | None = N
     return fig
 
 
-def plot_bode(frequencies, responses: dict, *, marks: dict | None = None, phase_wrap: bool = False):
+def plot_bode(
+    frequencies, responses: dict, *, marks: dict | None = None, phase_wrap: bool = False
+):
     """Magnitude (dB) and phase (deg) of several frequency responses; returns the figure.
 
     Parameters
@@ -175,7 +228,7 @@ def plot_bode(frequencies, responses: dict, *, marks: dict | None = None, phase_
     w = np.asarray(frequencies, float)
     fig, (top, bottom) = figure(2, 1, figsize=(7.0, 5.2), sharex=True)
     styles = [COLORS["model"], COLORS["report"], COLORS["extra"], COLORS["truth"], "0.3"]
-    for color, (label, response) in zip(styles, responses.items()):
+    for color, (label, response) in zip(styles, responses.items(), strict=False):
         response = np.asarray(response, complex)
         phase = np.rad2deg(np.unwrap(np.angle(response)))
         if phase_wrap:
@@ -183,10 +236,18 @@ def plot_bode(frequencies, responses: dict, *, marks: dict | None = None, phase_
         top.semilogx(w, 20 * np.log10(np.abs(response)), color=color, label=label)
         bottom.semilogx(w, phase, color=color, label=label)
     top.axhline(0.0, color="0.3", lw=0.8)
-    for (label, where), color in zip((marks or {}).items(), ["0.35", COLORS["truth"], COLORS["extra"]]):
+    for (label, where), color in zip(
+        (marks or {}).items(), ["0.35", COLORS["truth"], COLORS["extra"]], strict=False
+    ):
         for i, frequency in enumerate(np.atleast_1d(where)):
             for ax in (top, bottom):
-                ax.axvline(frequency, color=color, ls=":", lw=1.0, label=label if (ax is top and i == 0) else None)
+                ax.axvline(
+                    frequency,
+                    color=color,
+                    ls=":",
+                    lw=1.0,
+                    label=label if (ax is top and i == 0) else None,
+                )
     top.set_ylabel("magnitude (dB)")
     bottom.set_ylabel("phase (deg)")
     bottom.set_xlabel("frequency (rad/s)")
@@ -203,9 +264,25 @@ def plot_root_locus(loci, poles, zeros, *, marked: dict | None = None, xlim=None
     loci = np.asarray(loci, complex)
     for branch in loci.T:
         ax.plot(branch.real, branch.imag, color=COLORS["model"], lw=1.2)
-    ax.plot(np.real(poles), np.imag(poles), "x", color=COLORS["report"], ms=8, mew=1.6, label="open-loop poles")
-    ax.plot(np.real(zeros), np.imag(zeros), "o", mfc="none", color=COLORS["report"], ms=7, label="zeros")
-    for (label, where), color in zip((marked or {}).items(), [COLORS["extra"], COLORS["truth"]]):
+    ax.plot(
+        np.real(poles),
+        np.imag(poles),
+        "x",
+        color=COLORS["report"],
+        ms=8,
+        mew=1.6,
+        label="open-loop poles",
+    )
+    ax.plot(
+        np.real(zeros),
+        np.imag(zeros),
+        "o",
+        mfc="none",
+        color=COLORS["report"],
+        ms=7,
+        label="zeros",
+    )
+    for (label, where), color in zip((marked or {}).items(), [COLORS["extra"], COLORS["truth"]], strict=False):
         ax.plot(np.real(where), np.imag(where), "o", color=color, ms=6, label=label)
     ax.axvline(0.0, color="0.3", lw=0.8)
     ax.axhline(0.0, color="0.3", lw=0.8)
@@ -219,16 +296,26 @@ def plot_root_locus(loci, poles, zeros, *, marked: dict | None = None, xlim=None
     return fig
 
 
-def plot_xy(x, series: dict, *, xlabel: str, ylabel: str, logx: bool = False, logy: bool = False,
-            hlines: dict | None = None, vlines: dict | None = None, markers: bool = False):
+def plot_xy(
+    x,
+    series: dict,
+    *,
+    xlabel: str,
+    ylabel: str,
+    logx: bool = False,
+    logy: bool = False,
+    hlines: dict | None = None,
+    vlines: dict | None = None,
+    markers: bool = False,
+):
     """Several curves against a shared ``x``, with optional labelled reference lines; returns the figure."""
     fig, ax = figure()
     styles = [COLORS["model"], COLORS["report"], COLORS["extra"], COLORS["truth"], "0.3"]
-    for color, (label, y) in zip(styles, series.items()):
+    for color, (label, y) in zip(styles, series.items(), strict=False):
         ax.plot(x, y, "o-" if markers else "-", ms=3, color=color, label=label)
-    for (label, value), color in zip((hlines or {}).items(), ["0.3", COLORS["truth"]]):
+    for (label, value), color in zip((hlines or {}).items(), ["0.3", COLORS["truth"]], strict=False):
         ax.axhline(value, color=color, ls="--", lw=1.0, label=label)
-    for (label, value), color in zip((vlines or {}).items(), ["0.3", COLORS["truth"]]):
+    for (label, value), color in zip((vlines or {}).items(), ["0.3", COLORS["truth"]], strict=False):
         ax.axvline(value, color=color, ls=":", lw=1.0, label=label)
     if logx:
         ax.set_xscale("log")

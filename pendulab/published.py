@@ -77,7 +77,9 @@ _ENTRIES = [
     _lab("pendulum.discrete_pole", 0.9951 + 0.0785j, "", "§2.2.1", "discrete pole p_d1", 0.01),
     _lab("pendulum.pole_real", -0.1792, "rad/s", "§2.2.1", "continuous pole, real part", 0.15),
     _lab("pendulum.pole_imag", 7.8748, "rad/s", "§2.2.1", "continuous pole, imaginary part", 0.01),
-    _lab("pendulum.a1", 0.3585, "1/s", "§2.2.1", "denominator s coefficient (2 zeta omega_n)", 0.15),
+    _lab(
+        "pendulum.a1", 0.3585, "1/s", "§2.2.1", "denominator s coefficient (2 zeta omega_n)", 0.15
+    ),
     _lab("pendulum.a0", 62.04, "1/s^2", "§2.2.1", "denominator constant (omega_n^2)", 0.02),
     # §2.3.1 servo
     _lab("servo.free_gain", 162.2, "rad/s^2", "§2.3.1", "tfest numerator gamma"),
@@ -89,7 +91,13 @@ _ENTRIES = [
     _lab("servo.pole", -14.6789, "rad/s", "§2.3.1", "critically damped double pole p"),
     _lab("servo.gain", 240.9646, "rad/s^2", "§2.3.1", "critically damped numerator gamma"),
     # §2.4.1 full plant
-    _lab("plant.first_servo_pole", -19.0476, "rad/s", "§2.4.1", "servo pole in the first expression of G(s)"),
+    _lab(
+        "plant.first_servo_pole",
+        -19.0476,
+        "rad/s",
+        "§2.4.1",
+        "servo pole in the first expression of G(s)",
+    ),
     _lab("plant.numerator", -222.15, "rad/s^2", "§2.4.1", "numerator K gamma of G(s)"),
     # §2.4.2 state space (row, column from 1)
     _lab("ss.A21", -61.8768, "1/s^2", "§2.4.2", "A[2,1] = -g/l"),
@@ -109,8 +117,20 @@ _ENTRIES = [
     _lab("table1.plus_pi_9", 13.04, "%", "§2.4.4", "Table 1 error, u = +pi/9"),
     # §3.1 design limits
     _lab("limits.total_delay", 0.065, "s", "§3.1", "dead time plus half a sample"),
-    _lab("limits.pade_validity", 15.38, "rad/s", "§3.1", "frequency up to which the Padé approximation is valid"),
-    _lab("limits.crossover_30deg", 8.0, "rad/s", "§3.1", "largest crossover with at most 30 degrees of delay phase"),
+    _lab(
+        "limits.pade_validity",
+        15.38,
+        "rad/s",
+        "§3.1",
+        "frequency up to which the Padé approximation is valid",
+    ),
+    _lab(
+        "limits.crossover_30deg",
+        8.0,
+        "rad/s",
+        "§3.1",
+        "largest crossover with at most 30 degrees of delay phase",
+    ),
     # §3.3–3.5 controllers
     _lab("control.kp", -0.4, "", "§3.3", "proportional gain"),
     _lab("control.ki", -5.0, "1/s", "§3.4", "integral gain"),
@@ -176,15 +196,17 @@ def comparison_table(rows: list[tuple]) -> pd.DataFrame:
             status = "reproduced"
         else:
             status = f"differs: {why}" if why else "differs: unexplained"
-        records.append({
-            "quantity": entry.description,
-            "section": entry.section,
-            "published": _format(entry.value),
-            "reproduced": _format(ours),
-            "unit": entry.unit,
-            "difference (%)": round(100 * difference, 2),
-            "status": status,
-        })
+        records.append(
+            {
+                "quantity": entry.description,
+                "section": entry.section,
+                "published": _format(entry.value),
+                "reproduced": _format(ours),
+                "unit": entry.unit,
+                "difference (%)": round(100 * difference, 2),
+                "status": status,
+            }
+        )
         if with_method:
             records[-1]["method"] = row[3] if len(row) > 3 else ""
     return pd.DataFrame.from_records(records)
@@ -250,45 +272,108 @@ def consistency_checks(section: str | None = None) -> list[ConsistencyCheck]:
     K = _value("plant.numerator") / gamma
     A43, A44 = -_value("ss.A43"), -_value("ss.A44")  # alpha, beta as printed in row 4
     checks = [
-        ConsistencyCheck("pendulum.discrete_pole", complex(z), "roots of z^2 - c1 z - c2",
-                         "The discrete poles follow from the printed AR coefficients."),
-        ConsistencyCheck("pendulum.pole_real", s.real, "Re ln(z)/Ts = ln(b)/(2 Ts) from the printed b",
-                         "The real part does not follow from the printed b even allowing for its rounding.",
-                         tolerance=rounding_real),
-        ConsistencyCheck("pendulum.pole_imag", s.imag, "Im ln(z)/Ts from the printed coefficients",
-                         "The imaginary part follows from the coefficients within rounding."),
-        ConsistencyCheck("pendulum.a1", -2 * pole.real, "-2 Re(p_c)",
-                         "The denominator's s coefficient is twice the pole's real part."),
-        ConsistencyCheck("pendulum.a0", abs(pole) ** 2, "|p_c|^2",
-                         "The constant term is the squared pole magnitude."),
-        ConsistencyCheck("servo.free_pole_real", -_value("servo.free_beta") / 2, "-beta/2",
-                         "The tfest poles follow from its denominator."),
-        ConsistencyCheck("servo.free_pole_imag",
-                         float(np.sqrt(_value("servo.free_alpha") - _value("servo.free_beta") ** 2 / 4)),
-                         "sqrt(alpha - beta^2/4)", "The tfest poles follow from its denominator."),
-        ConsistencyCheck("servo.pole", -4.0 / settling, "p = -4 / t_s with the printed t_s",
-                         f"The printed t_s = {settling} s gives p = {-4 / settling:.3f} rad/s, not "
-                         f"{servo_pole}; p = {servo_pole} needs t_s = {-4 / servo_pole:.4f} s, and even "
-                         f"t_s measured from the step at 1 s (0.3025 s) gives {-4 / (settling - 1):.2f} rad/s."),
-        ConsistencyCheck("plant.first_servo_pole", servo_pole, "the servo pole of §2.3.1",
-                         "The first expression of G(s) in §2.4.1 uses (s + 19.0476)^2 (t_s = 0.21 s under "
-                         "the same rule), the final one (s + 14.6789)^2: they are different models."),
-        ConsistencyCheck("ss.A21", -abs(pole) ** 2, "-|p_c|^2 from §2.2.1",
-                         "Row 2 of A uses -61.8768, not the -62.04 of the pendulum model."),
-        ConsistencyCheck("ss.A22", 2 * pole.real, "2 Re(p_c) from §2.2.1",
-                         "Row 2 of A uses -0.3136, not the -0.3585 of the pendulum model."),
-        ConsistencyCheck("ss.A43", -servo_pole**2, "-p^2 with p = -14.6789",
-                         "Row 4 of A has alpha = 272.08, not p^2 = 215.47: its servo poles are real and distinct "
-                         "(about -9.1 and -29.9 rad/s), not the double pole of §2.3.1."),
-        ConsistencyCheck("ss.A44", 2 * servo_pole, "2p with p = -14.6789",
-                         "Row 4 of A has beta = 38.99, not -2p = 29.36."),
-        ConsistencyCheck("ss.A23", -K * A43, "-K alpha with alpha from row 4",
-                         f"Row 2 implies alpha = {_value('ss.A23') / -K:.2f}, row 4 says {A43:.2f}: "
-                         "the matrix is not even consistent with itself."),
-        ConsistencyCheck("ss.A24", -K * A44, "-K beta with beta from row 4",
-                         f"Row 2 implies beta = {_value('ss.A24') / -K:.2f}, row 4 says {A44:.2f}."),
-        ConsistencyCheck("ss.B2", K * gamma, "K gamma with K from §2.4.1",
-                         "B agrees with the transfer function's numerator."),
+        ConsistencyCheck(
+            "pendulum.discrete_pole",
+            complex(z),
+            "roots of z^2 - c1 z - c2",
+            "The discrete poles follow from the printed AR coefficients.",
+        ),
+        ConsistencyCheck(
+            "pendulum.pole_real",
+            s.real,
+            "Re ln(z)/Ts = ln(b)/(2 Ts) from the printed b",
+            "The real part does not follow from the printed b even allowing for its rounding.",
+            tolerance=rounding_real,
+        ),
+        ConsistencyCheck(
+            "pendulum.pole_imag",
+            s.imag,
+            "Im ln(z)/Ts from the printed coefficients",
+            "The imaginary part follows from the coefficients within rounding.",
+        ),
+        ConsistencyCheck(
+            "pendulum.a1",
+            -2 * pole.real,
+            "-2 Re(p_c)",
+            "The denominator's s coefficient is twice the pole's real part.",
+        ),
+        ConsistencyCheck(
+            "pendulum.a0",
+            abs(pole) ** 2,
+            "|p_c|^2",
+            "The constant term is the squared pole magnitude.",
+        ),
+        ConsistencyCheck(
+            "servo.free_pole_real",
+            -_value("servo.free_beta") / 2,
+            "-beta/2",
+            "The tfest poles follow from its denominator.",
+        ),
+        ConsistencyCheck(
+            "servo.free_pole_imag",
+            float(np.sqrt(_value("servo.free_alpha") - _value("servo.free_beta") ** 2 / 4)),
+            "sqrt(alpha - beta^2/4)",
+            "The tfest poles follow from its denominator.",
+        ),
+        ConsistencyCheck(
+            "servo.pole",
+            -4.0 / settling,
+            "p = -4 / t_s with the printed t_s",
+            f"The printed t_s = {settling} s gives p = {-4 / settling:.3f} rad/s, not "
+            f"{servo_pole}; p = {servo_pole} needs t_s = {-4 / servo_pole:.4f} s, and even "
+            f"t_s measured from the step at 1 s (0.3025 s) gives {-4 / (settling - 1):.2f} rad/s.",
+        ),
+        ConsistencyCheck(
+            "plant.first_servo_pole",
+            servo_pole,
+            "the servo pole of §2.3.1",
+            "The first expression of G(s) in §2.4.1 uses (s + 19.0476)^2 (t_s = 0.21 s under "
+            "the same rule), the final one (s + 14.6789)^2: they are different models.",
+        ),
+        ConsistencyCheck(
+            "ss.A21",
+            -(abs(pole) ** 2),
+            "-|p_c|^2 from §2.2.1",
+            "Row 2 of A uses -61.8768, not the -62.04 of the pendulum model.",
+        ),
+        ConsistencyCheck(
+            "ss.A22",
+            2 * pole.real,
+            "2 Re(p_c) from §2.2.1",
+            "Row 2 of A uses -0.3136, not the -0.3585 of the pendulum model.",
+        ),
+        ConsistencyCheck(
+            "ss.A43",
+            -(servo_pole**2),
+            "-p^2 with p = -14.6789",
+            "Row 4 of A has alpha = 272.08, not p^2 = 215.47: its servo poles are real and distinct "
+            "(about -9.1 and -29.9 rad/s), not the double pole of §2.3.1.",
+        ),
+        ConsistencyCheck(
+            "ss.A44",
+            2 * servo_pole,
+            "2p with p = -14.6789",
+            "Row 4 of A has beta = 38.99, not -2p = 29.36.",
+        ),
+        ConsistencyCheck(
+            "ss.A23",
+            -K * A43,
+            "-K alpha with alpha from row 4",
+            f"Row 2 implies alpha = {_value('ss.A23') / -K:.2f}, row 4 says {A43:.2f}: "
+            "the matrix is not even consistent with itself.",
+        ),
+        ConsistencyCheck(
+            "ss.A24",
+            -K * A44,
+            "-K beta with beta from row 4",
+            f"Row 2 implies beta = {_value('ss.A24') / -K:.2f}, row 4 says {A44:.2f}.",
+        ),
+        ConsistencyCheck(
+            "ss.B2",
+            K * gamma,
+            "K gamma with K from §2.4.1",
+            "B agrees with the transfer function's numerator.",
+        ),
     ]
     if section is not None:
         checks = [c for c in checks if c.published.section.startswith(section)]
@@ -300,15 +385,19 @@ def consistency_table(section: str | None = None) -> pd.DataFrame:
     records = []
     for check in consistency_checks(section):
         entry = check.published
-        records.append({
-            "quantity": entry.description,
-            "section": entry.section,
-            "published": _format(entry.value),
-            "recomputed from the document": _format(check.recomputed),
-            "how": check.how,
-            "difference (%)": round(100 * relative_difference(check.recomputed, entry.value), 2),
-            "status": "consistent" if check.consistent else f"inconsistent: {check.finding}",
-        })
+        records.append(
+            {
+                "quantity": entry.description,
+                "section": entry.section,
+                "published": _format(entry.value),
+                "recomputed from the document": _format(check.recomputed),
+                "how": check.how,
+                "difference (%)": round(
+                    100 * relative_difference(check.recomputed, entry.value), 2
+                ),
+                "status": "consistent" if check.consistent else f"inconsistent: {check.finding}",
+            }
+        )
     return pd.DataFrame.from_records(records)
 
 
@@ -317,8 +406,12 @@ def lab_report_transfer_function():
     import control as ct
 
     pole = _value("servo.pole")
-    den = np.polymul([1.0, -2 * pole, pole**2], [1.0, _value("pendulum.a1"), _value("pendulum.a0")])
-    return ct.tf([_value("plant.numerator"), 0.0, 0.0], den, inputs="u", outputs="theta", name="G (report)")
+    den = np.polymul(
+        [1.0, -2 * pole, pole**2], [1.0, _value("pendulum.a1"), _value("pendulum.a0")]
+    )
+    return ct.tf(
+        [_value("plant.numerator"), 0.0, 0.0], den, inputs="u", outputs="theta", name="G (report)"
+    )
 
 
 def lab_report_state_space():
@@ -326,13 +419,23 @@ def lab_report_state_space():
     import control as ct
 
     v = _value
-    A = [[0.0, 1.0, 0.0, 0.0],
-         [v("ss.A21"), v("ss.A22"), v("ss.A23"), v("ss.A24")],
-         [0.0, 0.0, 0.0, 1.0],
-         [0.0, 0.0, v("ss.A43"), v("ss.A44")]]
+    A = [
+        [0.0, 1.0, 0.0, 0.0],
+        [v("ss.A21"), v("ss.A22"), v("ss.A23"), v("ss.A24")],
+        [0.0, 0.0, 0.0, 1.0],
+        [0.0, 0.0, v("ss.A43"), v("ss.A44")],
+    ]
     B = [[0.0], [v("ss.B2")], [0.0], [v("ss.B4")]]
-    return ct.ss(A, B, [[1.0, 0.0, 0.0, 0.0]], [[0.0]], inputs="u", outputs="theta",
-                 states=["theta", "theta_dot", "phi", "phi_dot"], name="state space (report)")
+    return ct.ss(
+        A,
+        B,
+        [[1.0, 0.0, 0.0, 0.0]],
+        [[0.0]],
+        inputs="u",
+        outputs="theta",
+        states=["theta", "theta_dot", "phi", "phi_dot"],
+        name="state space (report)",
+    )
 
 
 @dataclass(frozen=True)
@@ -353,15 +456,31 @@ class PublishedClaim:
 
 
 _CLAIMS = [
-    PublishedClaim("p.stable", LAB_REPORT, "§3.3", "kp = -0.4 stabilizes the plant, with its delay"),
-    PublishedClaim("pi.theta_returns", LAB_REPORT, "§3.4.1", "after a 5° reference step, theta returns to 0"),
-    PublishedClaim("pi.u_ramps", LAB_REPORT, "§3.4.1", "the command u then varies linearly with time"),
-    PublishedClaim("pi.bias_drift", LAB_REPORT, "§3.4",
-                   "without gyro-bias compensation the servo moves slowly at rest under PI; "
-                   "averaging the first 100 samples fixes it"),
-    PublishedClaim("pd.stable", LAB_REPORT, "§3.5", "the PD loop (kd = -0.01) is stable (Fig. 15)"),
-    PublishedClaim("pd.noise", LAB_REPORT, "§3.5",
-                   "the derivative amplifies measurement noise; regularizing poles would reduce it"),
+    PublishedClaim(
+        "p.stable", LAB_REPORT, "§3.3", "kp = -0.4 stabilizes the plant, with its delay"
+    ),
+    PublishedClaim(
+        "pi.theta_returns", LAB_REPORT, "§3.4.1", "after a 5° reference step, theta returns to 0"
+    ),
+    PublishedClaim(
+        "pi.u_ramps", LAB_REPORT, "§3.4.1", "the command u then varies linearly with time"
+    ),
+    PublishedClaim(
+        "pi.bias_drift",
+        LAB_REPORT,
+        "§3.4",
+        "without gyro-bias compensation the servo moves slowly at rest under PI; "
+        "averaging the first 100 samples fixes it",
+    ),
+    PublishedClaim(
+        "pd.stable", LAB_REPORT, "§3.5", "the PD loop (kd = -0.01) is stable (Fig. 15)"
+    ),
+    PublishedClaim(
+        "pd.noise",
+        LAB_REPORT,
+        "§3.5",
+        "the derivative amplifies measurement noise; regularizing poles would reduce it",
+    ),
     PublishedClaim("pd.formula", LAB_REPORT, "§3.5", "the PD controller is C(s) = kp + ki s"),
 ]
 
@@ -375,7 +494,16 @@ def claims_table(rows: list[tuple]) -> pd.DataFrame:
     for key, evidence, holds in rows:
         claim = CLAIMS[key]
         if holds not in (True, False, None):
-            raise ValueError(f"claim {key!r}: holds must be True, False or None (partly), got {holds!r}")
+            raise ValueError(
+                f"claim {key!r}: holds must be True, False or None (partly), got {holds!r}"
+            )
         status = {True: "reproduced", False: "does not hold", None: "partly"}[holds]
-        records.append({"claim": claim.text, "section": claim.section, "our evidence": evidence, "status": status})
+        records.append(
+            {
+                "claim": claim.text,
+                "section": claim.section,
+                "our evidence": evidence,
+                "status": status,
+            }
+        )
     return pd.DataFrame.from_records(records)

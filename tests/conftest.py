@@ -13,8 +13,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
-from pendulab.data import Recording
 from pendulab.synthesis import (
     Experiment,
     ImuTruth,
@@ -24,6 +22,8 @@ from pendulab.synthesis import (
     TruthModel,
     simulate_experiment,
 )
+
+from pendulab.data import Recording
 
 #: The noise level asked for by the identification requirements: 0.1 degree.
 NOISE_SD = float(np.deg2rad(0.1))
@@ -54,14 +54,15 @@ def make_csv(tmp_path):
 def csv_text(columns: dict[str, list], header: str | None = None) -> str:
     """A small CSV table as text: a header line then one line per row."""
     names = list(columns)
-    rows = zip(*columns.values())
+    rows = zip(*columns.values(), strict=False)
     lines = [header if header is not None else ",".join(names)]
     lines += [",".join(str(v) for v in row) for row in rows]
     return "\n".join(lines) + "\n"
 
 
-def pendulum_truth(natural_frequency, damping_ratio, sample_time, noise=NOISE_SD, seed=0,
-                   quadratic_drag=0.0) -> TruthModel:
+def pendulum_truth(
+    natural_frequency, damping_ratio, sample_time, noise=NOISE_SD, seed=0, quadratic_drag=0.0
+) -> TruthModel:
     return TruthModel(
         pendulum=PendulumTruth(natural_frequency, damping_ratio, quadratic_drag=quadratic_drag),
         imu=ImuTruth(white_noise=noise, complementary_filter=False),
@@ -70,13 +71,27 @@ def pendulum_truth(natural_frequency, damping_ratio, sample_time, noise=NOISE_SD
     )
 
 
-def pendulum_recording(natural_frequency, damping_ratio, sample_time, *, angle=0.2, duration=20.0,
-                       noise=NOISE_SD, seed=0, quadratic_drag=0.0) -> Recording:
+def pendulum_recording(
+    natural_frequency,
+    damping_ratio,
+    sample_time,
+    *,
+    angle=0.2,
+    duration=20.0,
+    noise=NOISE_SD,
+    seed=0,
+    quadratic_drag=0.0,
+) -> Recording:
     """A free response of a known pendulum, measured by an ideal sensor plus white noise."""
-    truth = pendulum_truth(natural_frequency, damping_ratio, sample_time, noise, seed, quadratic_drag)
-    frame = simulate_experiment(truth, Experiment("free", "pendulum", duration, initial_angle=angle))
-    return Recording.from_arrays(f"free-{natural_frequency}-{seed}", kind="pendulum",
-                                 t=frame["t"], theta=frame["theta"])
+    truth = pendulum_truth(
+        natural_frequency, damping_ratio, sample_time, noise, seed, quadratic_drag
+    )
+    frame = simulate_experiment(
+        truth, Experiment("free", "pendulum", duration, initial_angle=angle)
+    )
+    return Recording.from_arrays(
+        f"free-{natural_frequency}-{seed}", kind="pendulum", t=frame["t"], theta=frame["theta"]
+    )
 
 
 def servo_truth(pole, dc_gain, sample_time, noise=NOISE_SD, seed=0) -> TruthModel:
@@ -88,10 +103,14 @@ def servo_truth(pole, dc_gain, sample_time, noise=NOISE_SD, seed=0) -> TruthMode
     )
 
 
-def servo_recording(pole, dc_gain, delay, sample_time, command, *, noise=NOISE_SD, seed=0,
-                    duration=3.0) -> Recording:
+def servo_recording(
+    pole, dc_gain, delay, sample_time, command, *, noise=NOISE_SD, seed=0, duration=3.0
+) -> Recording:
     """A servo step of a known critically damped servo with dead time ``delay``."""
     truth = servo_truth(pole, dc_gain, sample_time, noise, seed)
-    frame = simulate_experiment(truth, Experiment("servo", "servo", duration, command=command, delay=delay))
-    return Recording.from_arrays(f"servo-{command:+.3f}-{seed}", kind="servo",
-                                 t=frame["t"], u=frame["u"], phi=frame["phi"])
+    frame = simulate_experiment(
+        truth, Experiment("servo", "servo", duration, command=command, delay=delay)
+    )
+    return Recording.from_arrays(
+        f"servo-{command:+.3f}-{seed}", kind="servo", t=frame["t"], u=frame["u"], phi=frame["phi"]
+    )

@@ -5,8 +5,6 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 import pytest
-
-from pendulab.identification import fit_amplitude_damping, local_damping
 from pendulab.synthesis import (
     Experiment,
     ImuTruth,
@@ -15,10 +13,14 @@ from pendulab.synthesis import (
     simulate_experiment,
 )
 
+from pendulab.identification import fit_amplitude_damping, local_damping
+
 
 def _fit(viscous: float, drag: float):
-    truth = TruthModel(pendulum=PendulumTruth(natural_frequency=6.0, damping_ratio=viscous, quadratic_drag=drag),
-                       imu=ImuTruth(complementary_filter=False, white_noise=0.0))
+    truth = TruthModel(
+        pendulum=PendulumTruth(natural_frequency=6.0, damping_ratio=viscous, quadratic_drag=drag),
+        imu=ImuTruth(complementary_filter=False, white_noise=0.0),
+    )
     record = simulate_experiment(truth, Experiment("free", "pendulum", 40.0, initial_angle=0.35))
     return fit_amplitude_damping(local_damping(record["t"].to_numpy(), record["theta"].to_numpy()))
 
@@ -44,4 +46,6 @@ def test_fit_line_formula_and_too_few_points():
     assert fit.quadratic_drag == pytest.approx(0.2, rel=1e-12)
     np.testing.assert_allclose(fit.damping_ratio(amplitude), zeta, rtol=1e-12)
     with pytest.raises(ValueError, match="three"):
-        fit_amplitude_damping(pd.DataFrame({"amplitude": amplitude[:2], "damping_ratio": zeta[:2]}))
+        fit_amplitude_damping(
+            pd.DataFrame({"amplitude": amplitude[:2], "damping_ratio": zeta[:2]})
+        )

@@ -10,9 +10,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import mentions_line
 
 import pendulab
-from conftest import mentions_line
 from pendulab.cli import main
 
 TS = 0.01
@@ -20,7 +20,7 @@ REPOSITORY = Path(pendulab.__file__).resolve().parent.parent
 
 
 def _rows(t, *columns) -> str:
-    return "".join(",".join(f"{v:.8g}" for v in values) + "\n" for values in zip(t, *columns))
+    return "".join(",".join(f"{v:.8g}" for v in values) + "\n" for values in zip(t, *columns, strict=False))
 
 
 def _free(n=400, frequency=8.0, decay=0.1):
@@ -65,20 +65,43 @@ CASES = {
     "misnamed Theta": ("pendulum", "t,Theta\n" + _rows(*_free()), ["'theta'", "Theta"]),
     "misnamed time": ("pendulum", "time,theta\n" + _rows(*_free()), ["'t'", "time"]),
     # data row 4 is file line 6 (the header is line 1)
-    "non-numeric cell": ("pendulum", _with_cell("t,theta", _free(), 4, 1, "abc"), ["'abc'", "theta", "line 6"]),
+    "non-numeric cell": (
+        "pendulum",
+        _with_cell("t,theta", _free(), 4, 1, "abc"),
+        ["'abc'", "theta", "line 6"],
+    ),
     "empty cell": ("pendulum", _with_cell("t,theta", _free(), 9, 1, ""), ["theta", "line 11"]),
     "nan cell": ("servo", _with_cell("t,u,phi", _servo_rows(), 20, 2, "nan"), ["phi", "line 22"]),
-    "time not increasing": ("pendulum", _t_axis([0.0, 0.01, 0.02, 0.03, 0.025, 0.05]),
-                            ["0.03 s followed by 0.025 s", "line 6"]),
-    "non-uniform sampling": ("pendulum", _t_axis([0.0, 0.01, 0.02, 0.03, 0.05, 0.06, 0.07]),
-                             ["interval 0.02 s", "median is 0.01 s", "line 6"]),
-    "too few samples": ("pendulum", "t,theta\n" + _rows(*_free(n=120, frequency=60.0)), ["120 samples"]),
-    "too few after the step": ("servo", "t,u,phi\n" + _rows(*_servo_rows(n=60, step_index=45)),
-                               ["after the step"]),
-    "constant command": ("servo", "t,u,phi\n" + _rows(np.arange(100) * TS, np.full(100, 0.3), np.zeros(100)),
-                         ["'u'", "no step"]),
-    "monotone decay": ("pendulum", "t,theta\n" + _rows(np.arange(400) * TS, 0.3 * np.exp(-np.arange(400) * TS)),
-                       ["'theta'", "no oscillation"]),
+    "time not increasing": (
+        "pendulum",
+        _t_axis([0.0, 0.01, 0.02, 0.03, 0.025, 0.05]),
+        ["0.03 s followed by 0.025 s", "line 6"],
+    ),
+    "non-uniform sampling": (
+        "pendulum",
+        _t_axis([0.0, 0.01, 0.02, 0.03, 0.05, 0.06, 0.07]),
+        ["interval 0.02 s", "median is 0.01 s", "line 6"],
+    ),
+    "too few samples": (
+        "pendulum",
+        "t,theta\n" + _rows(*_free(n=120, frequency=60.0)),
+        ["120 samples"],
+    ),
+    "too few after the step": (
+        "servo",
+        "t,u,phi\n" + _rows(*_servo_rows(n=60, step_index=45)),
+        ["after the step"],
+    ),
+    "constant command": (
+        "servo",
+        "t,u,phi\n" + _rows(np.arange(100) * TS, np.full(100, 0.3), np.zeros(100)),
+        ["'u'", "no step"],
+    ),
+    "monotone decay": (
+        "pendulum",
+        "t,theta\n" + _rows(np.arange(400) * TS, 0.3 * np.exp(-np.arange(400) * TS)),
+        ["'theta'", "no oscillation"],
+    ),
 }
 
 
@@ -132,7 +155,18 @@ def test_plant_command_names_the_bad_plant_file(tmp_path, capsys):
     servo = pendulab.data_path("servo_step_plus_pi_6.csv")
     bad = tmp_path / "plant_bad.csv"
     bad.write_text(_with_cell("t,u,theta", _servo_rows(), 150, 2, "x1"))
-    code = main(["identify", "plant", "--pendulum", str(pendulum), "--servo", str(servo), "--plant", str(bad)])
+    code = main(
+        [
+            "identify",
+            "plant",
+            "--pendulum",
+            str(pendulum),
+            "--servo",
+            str(servo),
+            "--plant",
+            str(bad),
+        ]
+    )
     captured = capsys.readouterr()
     assert code == 2
     assert_one_error_line(captured.err, bad, "'x1'", "line 152")
@@ -205,7 +239,7 @@ def test_check_data_shipped_recordings(capsys):
     names = sorted(p.name for p in pendulab.DATA_DIR.glob("*.csv"))
     lines = captured.out.splitlines()
     assert len(lines) == len(names) > 0
-    for line, name in zip(lines, names):
+    for line, name in zip(lines, names, strict=False):
         assert line.startswith("ok") and name in line
 
 
@@ -284,7 +318,10 @@ def test_identify_pendulum_json(capsys):
 
 
 def test_identify_servo_text(capsys):
-    paths = [str(pendulab.data_path(n)) for n in ("servo_step_plus_pi_6.csv", "servo_step_minus_pi_6.csv")]
+    paths = [
+        str(pendulab.data_path(n))
+        for n in ("servo_step_plus_pi_6.csv", "servo_step_minus_pi_6.csv")
+    ]
     assert main(["identify", "servo", *paths]) == 0
     out = capsys.readouterr().out
     for p in paths:
@@ -295,8 +332,14 @@ def test_identify_servo_text(capsys):
 # --------------------------------------------------------------------------- real process
 def _run(*args):
     env = dict(os.environ, PYTHONPATH=str(REPOSITORY), MPLBACKEND="Agg")
-    return subprocess.run([sys.executable, "-m", "pendulab", *args], cwd=REPOSITORY, env=env,
-                          capture_output=True, text=True, timeout=120)
+    return subprocess.run(
+        [sys.executable, "-m", "pendulab", *args],
+        cwd=REPOSITORY,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
 
 
 def test_subprocess_bad_file(tmp_path):

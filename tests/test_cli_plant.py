@@ -6,14 +6,14 @@ import json
 import re
 
 import pytest
+from conftest import one_line
+from pendulab.synthesis import REFERENCE_EXPERIMENTS
 
 import pendulab
-from conftest import one_line
 from pendulab.cli import main
 from pendulab.data import load_recording
 from pendulab.identification import identify_pendulum
 from pendulab.published import get
-from pendulab.synthesis import REFERENCE_EXPERIMENTS
 
 LABELS = ["plus_pi_6", "minus_pi_6", "plus_pi_9", "minus_pi_9"]
 PENDULUM = str(pendulab.data_path("pendulum_free_response.csv"))
@@ -41,7 +41,9 @@ def test_plant_json_with_ar_reproduces_the_report(capsys, pendulum):
     assert set(summary) == {"plant_gain", "numerator_gain", "servo", "pendulum", "per_step"}
     assert summary["plant_gain"] == pytest.approx(PUBLISHED_K, rel=0.05)
     assert summary["numerator_gain"] == pytest.approx(get("plant.numerator").value, rel=0.06)
-    assert summary["numerator_gain"] == pytest.approx(summary["plant_gain"] * summary["servo"]["gain"], rel=1e-12)
+    assert summary["numerator_gain"] == pytest.approx(
+        summary["plant_gain"] * summary["servo"]["gain"], rel=1e-12
+    )
     assert summary["pendulum"]["source"] == "AR(2)"
     # The denominator is built from the AR(2) poles: a1 = -2 Re p, a0 = |p|^2.
     p = pendulum.ar_continuous_poles[0]
@@ -56,7 +58,7 @@ def test_plant_json_with_ar_reproduces_the_report(capsys, pendulum):
     # The dead times the recordings were synthesized with; the averaged, direction-blind servo
     # model does not fit each step exactly, so they come back within 15 ms.
     truth = {e.name: e.delay for e in REFERENCE_EXPERIMENTS if e.kind == "plant"}
-    for s, label in zip(steps, LABELS):
+    for s, label in zip(steps, LABELS, strict=False):
         assert set(s) == {"source", "delay", "gain"}
         assert 0.0 <= s["delay"] <= 0.15
         assert s["delay"] == pytest.approx(truth[f"plant_step_{label}"], abs=0.015)
@@ -84,7 +86,7 @@ def test_plant_json_and_text_with_the_damped_sinusoid_pendulum(capsys, pendulum)
     assert match, lines[0]
     assert float(match[1]) == pytest.approx(summary["plant_gain"], abs=5e-5)
     assert float(match[2]) == pytest.approx(summary["numerator_gain"], abs=5e-4)
-    for line, step in zip(lines[1:], summary["per_step"]):
+    for line, step in zip(lines[1:], summary["per_step"], strict=False):
         m = re.fullmatch(r"\s+(.+): best dead time (\S+) s, own K (\S+)", line)
         assert m, line
         assert m[1] == step["source"]
@@ -94,7 +96,17 @@ def test_plant_json_and_text_with_the_damped_sinusoid_pendulum(capsys, pendulum)
 
 def test_plant_with_a_missing_servo_file(capsys, tmp_path):
     missing = tmp_path / "servo_step_nowhere.csv"
-    argv = ["identify", "plant", "--pendulum", PENDULUM, "--servo", SERVO[0], str(missing), "--plant", *PLANT]
+    argv = [
+        "identify",
+        "plant",
+        "--pendulum",
+        PENDULUM,
+        "--servo",
+        SERVO[0],
+        str(missing),
+        "--plant",
+        *PLANT,
+    ]
     code, out, err = run(capsys, argv)
     assert code == 2
     assert out == ""
@@ -105,16 +117,20 @@ def test_plant_with_a_missing_servo_file(capsys, tmp_path):
 
 def test_plant_with_a_missing_pendulum_file(capsys, tmp_path):
     missing = tmp_path / "free.csv"
-    code, out, err = run(capsys, ["identify", "plant", "--pendulum", str(missing), "--servo", *SERVO,
-                                  "--plant", *PLANT])
+    code, out, err = run(
+        capsys,
+        ["identify", "plant", "--pendulum", str(missing), "--servo", *SERVO, "--plant", *PLANT],
+    )
     assert code == 2 and out == ""
     assert one_line(err.rstrip("\n")) and str(missing) in err
 
 
 def test_plant_with_a_servo_file_given_as_plant(capsys):
     # A servo step has columns t, u, phi: no theta, so it is not a plant recording.
-    code, out, err = run(capsys, ["identify", "plant", "--pendulum", PENDULUM, "--servo", *SERVO,
-                                  "--plant", SERVO[0]])
+    code, out, err = run(
+        capsys,
+        ["identify", "plant", "--pendulum", PENDULUM, "--servo", *SERVO, "--plant", SERVO[0]],
+    )
     assert code == 2 and out == ""
     assert one_line(err.rstrip("\n")) and SERVO[0] in err and "theta" in err
 

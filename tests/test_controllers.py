@@ -18,7 +18,13 @@ import control as ct
 import numpy as np
 import pytest
 
-from pendulab.controllers import METHODS, PID, DiscretePID, difference_equation, format_difference_equation
+from pendulab.controllers import (
+    METHODS,
+    PID,
+    DiscretePID,
+    difference_equation,
+    format_difference_equation,
+)
 
 TS = 0.01
 KP, KI, KD = -0.4, -5.0, -0.01  # the report's gains (§3.3-3.5)
@@ -26,7 +32,9 @@ LIMIT = np.pi / 3
 GCC = shutil.which("gcc")
 
 # Points where the discrete transfer functions are compared: on the unit circle and off it.
-Z_POINTS = np.concatenate([np.exp(1j * np.array([0.01, 0.3, 1.0, 2.5, 3.1])), [2.0, 0.5 + 0.5j, -0.3]])
+Z_POINTS = np.concatenate(
+    [np.exp(1j * np.array([0.01, 0.3, 1.0, 2.5, 3.1])), [2.0, 0.5 + 0.5j, -0.3]]
+)
 
 
 def hand_discrete(pid: PID, ts: float, method: str, z):
@@ -116,14 +124,18 @@ def test_proper_controllers_equal_sample_system(pid, method):
 @pytest.mark.parametrize("pid", FILTERED, ids=lambda p: f"{p.name}-Tf{p.derivative_filter:g}")
 def test_proper_controllers_by_hand(pid, method):
     C = pid.discretize(TS, method)
-    np.testing.assert_allclose(evaluate(C, Z_POINTS), hand_discrete(pid, TS, method, Z_POINTS), rtol=1e-9)
+    np.testing.assert_allclose(
+        evaluate(C, Z_POINTS), hand_discrete(pid, TS, method, Z_POINTS), rtol=1e-9
+    )
     # No pole-zero pairs left over from the state-space route: the order is the number of dynamic terms.
     assert len(coefficients(C)[1]) - 1 == bool(pid.ki) + bool(pid.kd)
 
 
 def test_filtered_pd_backward_by_hand():
     # Tf = Ts = 0.01: -0.4 + kd (z - 1)/((Tf + Ts) z - Tf) = -0.4 - 0.5 (z - 1)/(z - 0.5) = (-0.9 z + 0.7)/(z - 0.5).
-    num, den = coefficients(PID(kp=KP, kd=KD, derivative_filter=0.01).discretize(TS, "backward_diff"))
+    num, den = coefficients(
+        PID(kp=KP, kd=KD, derivative_filter=0.01).discretize(TS, "backward_diff")
+    )
     np.testing.assert_allclose(num, [-0.9, 0.7], rtol=1e-12)
     np.testing.assert_allclose(den, [1.0, -0.5], rtol=1e-12)
 
@@ -156,7 +168,9 @@ def test_unfiltered_pd_tustin_has_a_pole_at_minus_one():
 def test_unfiltered_pid_by_hand(method):
     pid = PID(kp=KP, ki=KI, kd=KD)
     C = pid.discretize(TS, method)
-    np.testing.assert_allclose(evaluate(C, Z_POINTS), hand_discrete(pid, TS, method, Z_POINTS), rtol=1e-10)
+    np.testing.assert_allclose(
+        evaluate(C, Z_POINTS), hand_discrete(pid, TS, method, Z_POINTS), rtol=1e-10
+    )
 
 
 def test_unfiltered_derivative_has_no_zoh_equivalent():
@@ -186,7 +200,11 @@ IMPLEMENTED = [
     (PID(kp=KP, kd=KD, output_limit=None), ("backward_diff", "tustin")),
     (PID(kp=KP, ki=KI, kd=KD, output_limit=None), ("backward_diff", "tustin")),
 ]
-CASES = [pytest.param(pid, method, id=f"{pid.name}-{method}") for pid, methods in IMPLEMENTED for method in methods]
+CASES = [
+    pytest.param(pid, method, id=f"{pid.name}-{method}")
+    for pid, methods in IMPLEMENTED
+    for method in methods
+]
 
 
 @pytest.mark.parametrize("pid, method", CASES)
@@ -194,7 +212,9 @@ def test_difference_equations_reproduce_forced_response(pid, method):
     rng = np.random.default_rng(7)
     errors = rng.normal(0.0, 0.5, 400)
     t = np.arange(len(errors)) * TS
-    expected = np.asarray(ct.forced_response(pid.discretize(TS, method), T=t, U=errors).outputs, float).ravel()
+    expected = np.asarray(
+        ct.forced_response(pid.discretize(TS, method), T=t, U=errors).outputs, float
+    ).ravel()
     controller = pid.implementation(TS, method)
     outputs = run(controller, errors)
     np.testing.assert_allclose(outputs, expected, rtol=0, atol=1e-12 * np.max(np.abs(expected)))
@@ -213,7 +233,9 @@ def test_difference_equation_by_hand_on_a_short_sequence(method):
         previous_u = b[0] * e + b[1] * previous_e + previous_u
         previous_e = e
         expected.append(previous_u)
-    np.testing.assert_allclose(run(PID(kp=KP, ki=KI).implementation(TS, method), errors), expected, atol=1e-14)
+    np.testing.assert_allclose(
+        run(PID(kp=KP, ki=KI).implementation(TS, method), errors), expected, atol=1e-14
+    )
 
 
 # --------------------------------------------------------------------------- difference equation text
@@ -225,10 +247,14 @@ def test_difference_equation_coefficients_of_the_backward_pi():
 
 def test_difference_equation_pads_the_numerator():
     # Filtered PD by backward difference: (-0.9 z + 0.7)/(z - 0.5); P alone: a static gain.
-    b, a = difference_equation(PID(kp=KP, kd=KD, derivative_filter=0.01).discretize(TS, "backward_diff"))
+    b, a = difference_equation(
+        PID(kp=KP, kd=KD, derivative_filter=0.01).discretize(TS, "backward_diff")
+    )
     np.testing.assert_allclose(b, [-0.9, 0.7], rtol=1e-12)
     np.testing.assert_allclose(a, [1.0, -0.5], rtol=1e-12)
-    b, a = difference_equation(ct.tf([2.0], [4.0, -1.0], TS))  # 2/(4z - 1) = 0.5 z^-1/(1 - 0.25 z^-1)
+    b, a = difference_equation(
+        ct.tf([2.0], [4.0, -1.0], TS)
+    )  # 2/(4z - 1) = 0.5 z^-1/(1 - 0.25 z^-1)
     np.testing.assert_allclose(b, [0.0, 0.5])
     np.testing.assert_allclose(a, [1.0, -0.25])
     with pytest.raises(ValueError, match="discrete"):
@@ -263,7 +289,9 @@ def test_format_difference_equation_exact_text():
 
 def test_format_difference_equation_other_signs():
     # Filtered PD, backward: u[k] = -0.9 e[k] + 0.7 e[k-1] + 0.5 u[k-1]; Tustin PD: ... - 1 u[k-1].
-    text = format_difference_equation(PID(kp=KP, kd=KD, derivative_filter=0.01).discretize(TS, "backward_diff"))
+    text = format_difference_equation(
+        PID(kp=KP, kd=KD, derivative_filter=0.01).discretize(TS, "backward_diff")
+    )
     assert parse_terms(text) == {("e", 0): -0.9, ("e", 1): 0.7, ("u", 1): 0.5}
     text = format_difference_equation(PID(kp=KP, kd=KD).discretize(TS, "tustin"))
     assert parse_terms(text) == {("e", 0): -2.4, ("e", 1): 1.6, ("u", 1): -1.0}
@@ -271,7 +299,9 @@ def test_format_difference_equation_other_signs():
 
 
 # --------------------------------------------------------------------------- anti-windup and saturation
-def windup_run(method: str, clamped: bool, n_push: int = 200, n_back: int = 300, error: float = 2.0):
+def windup_run(
+    method: str, clamped: bool, n_push: int = 200, n_back: int = 300, error: float = 2.0
+):
     """A PI pushed into saturation by ``e = -error`` for ``n_push`` samples, then ``e = +error``.
 
     Without clamping, the controller has no limit and its output is clipped afterwards:
@@ -306,7 +336,9 @@ def test_clamping_backward_pi_by_hand():
     # -0.8 + 20 - 0.1 j >= pi/3, i.e. for j <= 181.5: 181 samples.
     outputs, integrals = windup_run("backward_diff", clamped=False)
     assert integrals[199] == pytest.approx(20.0, rel=1e-12)
-    assert samples_at_upper_limit_after_reversal(outputs) == int(np.floor((20.0 - 0.8 - LIMIT) / 0.1))
+    assert samples_at_upper_limit_after_reversal(outputs) == int(
+        np.floor((20.0 - 0.8 - LIMIT) / 0.1)
+    )
 
 
 @pytest.mark.parametrize("method", METHODS)
@@ -315,7 +347,7 @@ def test_clamped_integral_stays_bounded_and_recovers_sooner(method):
     saturated = np.flatnonzero(outputs[:200] == LIMIT)
     assert len(saturated) > 150 and saturated[0] < 10
     # Once saturated, the integral does not move; it is at most the room left by the P term.
-    assert np.ptp(integrals[saturated[0]:200]) == 0.0
+    assert np.ptp(integrals[saturated[0] : 200]) == 0.0
     assert integrals[199] <= LIMIT - KP * 2.0 + 1e-12
     unclamped_outputs, unclamped_integrals = windup_run(method, clamped=False)
     # The unclamped one winds up: about n ki Ts e = 20 after 200 samples.
@@ -329,29 +361,45 @@ def test_clamped_integral_stays_bounded_and_recovers_sooner(method):
 
 
 @pytest.mark.parametrize("method", METHODS)
-@pytest.mark.parametrize("pid", [PID(kp=KP, ki=KI), PID(kp=-3.0, ki=-20.0, kd=KD, derivative_filter=0.02),
-                                 PID(kp=KP, kd=-0.05, derivative_filter=0.01)], ids=lambda p: p.name)
+@pytest.mark.parametrize(
+    "pid",
+    [
+        PID(kp=KP, ki=KI),
+        PID(kp=-3.0, ki=-20.0, kd=KD, derivative_filter=0.02),
+        PID(kp=KP, kd=-0.05, derivative_filter=0.01),
+    ],
+    ids=lambda p: p.name,
+)
 def test_output_never_exceeds_the_limit(pid, method):
     rng = np.random.default_rng(3)
     errors = np.concatenate([rng.normal(0.0, 3.0, 300), np.full(100, 5.0), np.full(100, -5.0)])
     outputs = run(pid.implementation(TS, method), errors)
     assert np.max(np.abs(outputs)) <= LIMIT
-    assert np.any(np.abs(outputs) == LIMIT)  # the limit is actually reached, so the check means something
+    assert np.any(
+        np.abs(outputs) == LIMIT
+    )  # the limit is actually reached, so the check means something
     assert np.any(np.abs(outputs) < LIMIT)
 
 
 def test_no_limit_means_no_saturation():
-    outputs = run(PID(kp=KP, ki=KI, output_limit=None).implementation(TS, "backward_diff"), np.full(100, -2.0))
+    outputs = run(
+        PID(kp=KP, ki=KI, output_limit=None).implementation(TS, "backward_diff"),
+        np.full(100, -2.0),
+    )
     # u[k] = 0.8 + 0.1 (k + 1), unbounded.
     np.testing.assert_allclose(outputs, 0.8 + 0.1 * np.arange(1, 101), rtol=1e-12)
 
 
 # --------------------------------------------------------------------------- C code
-C_PID = PID(kp=KP, ki=KI, kd=KD, derivative_filter=0.02)  # every coefficient non-integer in all three methods
+C_PID = PID(
+    kp=KP, ki=KI, kd=KD, derivative_filter=0.02
+)  # every coefficient non-integer in all three methods
 
 
 def float_literals(code: str) -> np.ndarray:
-    return np.array([float(x) for x in re.findall(r"(?<![\w.])-?\d*\.?\d+(?:[eE][-+]?\d+)?(?=f\b)", code)])
+    return np.array(
+        [float(x) for x in re.findall(r"(?<![\w.])-?\d*\.?\d+(?:[eE][-+]?\d+)?(?=f\b)", code)]
+    )
 
 
 def hand_coefficients(method: str) -> dict[str, float]:
@@ -388,13 +436,28 @@ def compile_and_run(code: str, function_name: str, inputs, tmp_path) -> np.ndarr
         "#include <math.h>\n#include <stdio.h>\n" + code + "\n"
         f"static const float inputs[{len(inputs)}] = {{{body}}};\n"
         "int main(void) {\n"
-        f"    for (int k = 0; k < {len(inputs)}; ++k) printf(\"%.9g\\n\", (double){function_name}(inputs[k]));\n"
+        f'    for (int k = 0; k < {len(inputs)}; ++k) printf("%.9g\\n", (double){function_name}(inputs[k]));\n'
         "    return 0;\n}\n"
     )
     source, program = tmp_path / "controller.c", tmp_path / "controller"
     source.write_text(main)
-    build = subprocess.run([GCC, "-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-O0",
-                            str(source), "-o", str(program), "-lm"], capture_output=True, text=True)
+    build = subprocess.run(
+        [
+            GCC,
+            "-std=c99",
+            "-Wall",
+            "-Wextra",
+            "-Werror",
+            "-pedantic",
+            "-O0",
+            str(source),
+            "-o",
+            str(program),
+            "-lm",
+        ],
+        capture_output=True,
+        text=True,
+    )
     assert build.returncode == 0, build.stderr
     result = subprocess.run([str(program)], capture_output=True, text=True, check=True)
     return np.array([float(line) for line in result.stdout.split()])
@@ -408,7 +471,11 @@ C_CASES = [
     pytest.param(PID(kp=KP, kd=KD), "tustin", id="report-PD-tustin"),
     pytest.param(PID(kp=-1.0, ki=KI), "zoh", id="integer-kp-PI-zoh"),
     *[pytest.param(C_PID, method, id=f"PID+filter-{method}") for method in METHODS],
-    pytest.param(PID(kp=KP, ki=KI, kd=KD, derivative_filter=0.02, output_limit=None), "tustin", id="no-limit"),
+    pytest.param(
+        PID(kp=KP, ki=KI, kd=KD, derivative_filter=0.02, output_limit=None),
+        "tustin",
+        id="no-limit",
+    ),
 ]
 
 
@@ -425,11 +492,15 @@ def test_c_code_has_only_valid_float_literals(pid, method):
 def test_c_code_compiles_and_matches_update(pid, method, tmp_path):
     rng = np.random.default_rng(11)
     # float32 inputs, so that C and Python see the same numbers; large enough to saturate at times.
-    inputs = np.concatenate([rng.normal(0.0, 2.0, 60), np.full(20, -4.0), np.full(20, 4.0)]).astype(np.float32)
+    inputs = np.concatenate(
+        [rng.normal(0.0, 2.0, 60), np.full(20, -4.0), np.full(20, 4.0)]
+    ).astype(np.float32)
     controller = pid.implementation(TS, method)
     expected = run(controller, inputs.astype(float))
     if pid.output_limit is not None:
         assert np.any(np.abs(expected) == LIMIT) and np.any(np.abs(expected) < LIMIT)
     outputs = compile_and_run(controller.c_code("step"), "step", inputs, tmp_path)
     # Single-precision arithmetic: a few units of 1e-7 relative per operation, on outputs of a few rad.
-    np.testing.assert_allclose(outputs, expected, rtol=0, atol=2e-5 * max(1.0, np.max(np.abs(expected))))
+    np.testing.assert_allclose(
+        outputs, expected, rtol=0, atol=2e-5 * max(1.0, np.max(np.abs(expected)))
+    )

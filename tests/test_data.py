@@ -8,8 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from conftest import csv_text, mentions_line, one_line
+
 from pendulab import data as D
 from pendulab.data import (
     ColumnError,
@@ -103,7 +103,9 @@ def test_header_only_file(make_csv, text):
 )
 def test_missing_column(make_csv, kind, header, missing):
     columns = header.split(",")
-    path = make_csv("missing.csv", csv_text({c: times(5) if c == "t" else [0.0] * 5 for c in columns}))
+    path = make_csv(
+        "missing.csv", csv_text({c: times(5) if c == "t" else [0.0] * 5 for c in columns})
+    )
     with pytest.raises(ColumnError) as info:
         load_recording(path, kind)
     message = check_message(info.value, path, f"'{missing}'", kind)
@@ -189,9 +191,14 @@ def test_line_number_counts_blank_lines(make_csv):
     assert mentions_line(str(info.value), 5), str(info.value)
 
 
-@pytest.mark.parametrize("content", [b"t,theta \xb0\n0,1\n0.01,2\n0.02,3\n",
-                                     b"PK\x03\x04\x14\x00\x08\x08\x00\x00\x8c\x9e\xff\xfe\n"],
-                         ids=["latin-1 header", "binary file"])
+@pytest.mark.parametrize(
+    "content",
+    [
+        b"t,theta \xb0\n0,1\n0.01,2\n0.02,3\n",
+        b"PK\x03\x04\x14\x00\x08\x08\x00\x00\x8c\x9e\xff\xfe\n",
+    ],
+    ids=["latin-1 header", "binary file"],
+)
 def test_non_utf8_file_is_a_recording_error(tmp_path, content):
     path = tmp_path / "encoded.csv"
     path.write_bytes(content)
@@ -220,7 +227,16 @@ def test_repeated_time(make_csv):
 
 
 def test_non_uniform_sampling(make_csv):
-    t = ["0.00", "0.01", "0.02", "0.03", "0.04", "0.07", "0.08", "0.09"]  # gap of 0.03 ends on line 7
+    t = [
+        "0.00",
+        "0.01",
+        "0.02",
+        "0.03",
+        "0.04",
+        "0.07",
+        "0.08",
+        "0.09",
+    ]  # gap of 0.03 ends on line 7
     path = make_csv("gap_in_time.csv", csv_text({"t": t, "theta": [0.0] * len(t)}))
     with pytest.raises(SamplingError) as info:
         load_recording(path, "pendulum")
@@ -245,7 +261,9 @@ def test_two_samples_are_too_few(make_csv):
 
 def test_from_arrays_reports_rows():
     with pytest.raises(TimeAxisError) as info:
-        Recording.from_arrays("mem", kind="pendulum", t=[0.0, 0.01, 0.02, 0.02], theta=[0, 0, 0, 0])
+        Recording.from_arrays(
+            "mem", kind="pendulum", t=[0.0, 0.01, 0.02, 0.02], theta=[0, 0, 0, 0]
+        )
     message = check_message(info.value, "mem", "row 3")
     with pytest.raises(MissingValueError) as info:
         Recording.from_arrays("mem", kind="pendulum", t=[0.0, 0.01, 0.02], theta=[0, np.nan, 0])
@@ -257,7 +275,7 @@ def test_from_arrays_reports_rows():
 def test_good_file_round_trip(make_csv, tmp_path):
     t = np.arange(50) * 0.02
     theta = 0.1 * np.cos(3 * t)
-    text = "t,theta\n" + "".join(f"{a:.2f},{b:.8g}\n" for a, b in zip(t, theta))
+    text = "t,theta\n" + "".join(f"{a:.2f},{b:.8g}\n" for a, b in zip(t, theta, strict=False))
     path = make_csv("good.csv", text)
     recording = load_recording(path)
     assert recording.kind == "pendulum"
@@ -290,16 +308,22 @@ def test_guess_kind():
 # --------------------------------------------------------------------------- method requirements
 def _oscillation(n: int, ts: float = TS) -> Recording:
     t = np.arange(n) * ts
-    return Recording.from_arrays("osc", kind="pendulum", t=t, theta=0.2 * np.exp(-0.1 * t) * np.cos(8 * t))
+    return Recording.from_arrays(
+        "osc", kind="pendulum", t=t, theta=0.2 * np.exp(-0.1 * t) * np.cos(8 * t)
+    )
 
 
 def test_too_few_samples_for_pendulum_identification(make_csv):
     n = 120  # a valid file with 12 oscillations, but shorter than the method's minimum
     t = np.arange(n) * TS
     theta = 0.2 * np.exp(-0.1 * t) * np.cos(60 * t)
-    path = make_csv("short_free.csv", "t,theta\n" + "".join(f"{a:.2f},{b:.8g}\n" for a, b in zip(t, theta)))
+    path = make_csv(
+        "short_free.csv", "t,theta\n" + "".join(f"{a:.2f},{b:.8g}\n" for a, b in zip(t, theta, strict=False))
+    )
     recording = load_recording(path, "pendulum")
-    assert count_oscillations(recording["theta"]) >= 4  # it does oscillate: only its length is wrong
+    assert (
+        count_oscillations(recording["theta"]) >= 4
+    )  # it does oscillate: only its length is wrong
     with pytest.raises(TooFewSamplesError) as info:
         identify_pendulum(recording)
     check_message(info.value, path, f"{n} samples", "pendulum identification")
@@ -310,12 +334,13 @@ def _servo_file(make_csv, name, n, step_index, final=0.5):
     u = np.where(np.arange(n) >= step_index, final, 0.0)
     elapsed = np.clip(t - t[step_index], 0, None)
     phi = u * (1 - (1 + 12 * elapsed) * np.exp(-12 * elapsed))
-    text = "t,u,phi\n" + "".join(f"{a:.2f},{b:.8g},{c:.8g}\n" for a, b, c in zip(t, u, phi))
+    text = "t,u,phi\n" + "".join(f"{a:.2f},{b:.8g},{c:.8g}\n" for a, b, c in zip(t, u, phi, strict=False))
     return make_csv(name, text)
 
 
-@pytest.mark.parametrize("fit", [fit_critically_damped_servo, fit_free_servo,
-                                 lambda r: identify_servo([r])])
+@pytest.mark.parametrize(
+    "fit", [fit_critically_damped_servo, fit_free_servo, lambda r: identify_servo([r])]
+)
 def test_too_few_samples_after_the_step(make_csv, fit):
     path = _servo_file(make_csv, "late_step.csv", n=60, step_index=45)  # 15 samples after the step
     recording = load_recording(path, "servo")
@@ -333,7 +358,9 @@ def test_enough_samples_after_the_step(make_csv):
     assert fit.dc_gain == pytest.approx(1.0, rel=1e-4)
 
 
-@pytest.mark.parametrize("fit", [find_step, fit_critically_damped_servo, lambda r: identify_servo([r])])
+@pytest.mark.parametrize(
+    "fit", [find_step, fit_critically_damped_servo, lambda r: identify_servo([r])]
+)
 def test_constant_command_has_no_step(make_csv, fit):
     n = 100
     path = make_csv("no_step.csv", csv_text({"t": times(n), "u": [0.3] * n, "phi": [0.33] * n}))
@@ -367,7 +394,9 @@ def test_monotone_decay_has_no_oscillation(make_csv):
     n = 400
     t = np.arange(n) * TS
     theta = 0.3 * np.exp(-t / 0.7)
-    path = make_csv("creep.csv", "t,theta\n" + "".join(f"{a:.2f},{b:.8g}\n" for a, b in zip(t, theta)))
+    path = make_csv(
+        "creep.csv", "t,theta\n" + "".join(f"{a:.2f},{b:.8g}\n" for a, b in zip(t, theta, strict=False))
+    )
     recording = load_recording(path, "pendulum")
     with pytest.raises(NoOscillationError) as info:
         identify_pendulum(recording)
@@ -412,7 +441,9 @@ def test_every_error_is_a_recording_error():
 
 
 def test_duplicate_column_names_are_rejected(make_csv):
-    path = make_csv("dup.csv", "t,theta,theta\n" + "".join(f"{k * TS:.2f},0.1,0.2\n" for k in range(10)))
+    path = make_csv(
+        "dup.csv", "t,theta,theta\n" + "".join(f"{k * TS:.2f},0.1,0.2\n" for k in range(10))
+    )
     with pytest.raises(ColumnError) as info:
         load_recording(path, "pendulum")
     check_message(info.value, path, "duplicate", "theta", "line 1")
@@ -430,8 +461,12 @@ def test_ragged_row_is_a_malformed_file(make_csv):
 def test_noise_crossings_are_irregular_but_a_decay_is_regular():
     rng = np.random.default_rng(5)
     t = np.arange(3000) * TS
-    oscillation = 0.3 * np.exp(-0.05 * t) * np.cos(7.0 * t) + rng.normal(0, np.deg2rad(0.1), t.size)
-    D.require_oscillation(Recording.from_arrays("osc.csv", kind="pendulum", t=t, theta=oscillation))
+    oscillation = 0.3 * np.exp(-0.05 * t) * np.cos(7.0 * t) + rng.normal(
+        0, np.deg2rad(0.1), t.size
+    )
+    D.require_oscillation(
+        Recording.from_arrays("osc.csv", kind="pendulum", t=t, theta=oscillation)
+    )
     noise = np.cumsum(rng.normal(0, 1e-3, t.size))  # a random walk crosses its median, irregularly
     with pytest.raises(NoOscillationError) as info:
         D.require_oscillation(Recording.from_arrays("walk.csv", kind="pendulum", t=t, theta=noise))

@@ -75,7 +75,9 @@ def test_second_order_pade_is_the_textbook_formula():
     P = pade(TAU, 2)
     for w in FREQUENCIES:
         x = 1j * w * TAU
-        assert complex(P(1j * w)) == pytest.approx((1 - x / 2 + x**2 / 12) / (1 + x / 2 + x**2 / 12), rel=1e-10)
+        assert complex(P(1j * w)) == pytest.approx(
+            (1 - x / 2 + x**2 / 12) / (1 + x / 2 + x**2 / 12), rel=1e-10
+        )
 
 
 @pytest.mark.parametrize("order", [1, 2, 3, 4, 6])
@@ -98,7 +100,9 @@ def test_pade_rejects_bad_arguments():
 # --------------------------------------------------------------------------- phase error
 def test_first_order_phase_error_closed_form():
     w = np.linspace(0.0, 200.0, 401)
-    np.testing.assert_allclose(pade_phase_error(TAU, 1, w), first_order_error(w, TAU), rtol=0, atol=1e-12)
+    np.testing.assert_allclose(
+        pade_phase_error(TAU, 1, w), first_order_error(w, TAU), rtol=0, atol=1e-12
+    )
     # Positive (the approximant lags less than the delay) and increasing.
     assert np.all(np.diff(pade_phase_error(TAU, 1, w)) > 0)
 
@@ -139,14 +143,21 @@ def test_report_pade_validity_is_one_over_the_delay():
 def test_first_order_validity_frequency_solves_the_closed_form(tau, tolerance_deg):
     tolerance = np.deg2rad(tolerance_deg)
     # 2 atan(w tau/2) - w tau = -tolerance, solved independently.
-    expected = brentq(lambda w: 2 * np.arctan(w * tau / 2) - w * tau + tolerance, 1e-6 / tau, 1e3 / tau,
-                      xtol=1e-14 / tau, rtol=1e-14)
+    expected = brentq(
+        lambda w: 2 * np.arctan(w * tau / 2) - w * tau + tolerance,
+        1e-6 / tau,
+        1e3 / tau,
+        xtol=1e-14 / tau,
+        rtol=1e-14,
+    )
     assert pade_validity_frequency(tau, 1, tolerance_deg) == pytest.approx(expected, rel=1e-6)
 
 
 def test_second_order_validity_frequency_solves_the_closed_form():
     tolerance = np.deg2rad(5.0)
-    expected = brentq(lambda w: second_order_error(w, TAU) - tolerance, 1.0, 1e4 / TAU, xtol=1e-12, rtol=1e-14)
+    expected = brentq(
+        lambda w: second_order_error(w, TAU) - tolerance, 1.0, 1e4 / TAU, xtol=1e-12, rtol=1e-14
+    )
     assert pade_validity_frequency(TAU, 2, 5.0) == pytest.approx(expected, rel=1e-6)
 
 
@@ -160,7 +171,7 @@ def test_higher_orders_are_valid_to_higher_frequencies():
     frequencies = [pade_validity_frequency(TAU, n, 5.0) for n in (1, 2, 3, 4, 6)]
     assert np.all(np.diff(frequencies) > 0)
     # And each is where the exact phase error of that order reaches 5 degrees.
-    for n, w in zip((1, 2, 3, 4, 6), frequencies):
+    for n, w in zip((1, 2, 3, 4, 6), frequencies, strict=False):
         assert exact_pade_error(TAU, n, [w])[0] == pytest.approx(np.deg2rad(5.0), rel=1e-6)
         assert exact_pade_error(TAU, n, [0.99 * w])[0] < np.deg2rad(5.0)
 

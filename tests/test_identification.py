@@ -9,10 +9,20 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from conftest import NOISE_SD, pendulum_recording, servo_recording
+from pendulab.plants import second_order_poles
+from pendulab.synthesis import (
+    Experiment,
+    ImuTruth,
+    PendulumTruth,
+    PotentiometerTruth,
+    ServoTruth,
+    TruthModel,
+    simulate_experiment,
+)
 from scipy.optimize import brentq
 
 import pendulab
-from conftest import NOISE_SD, pendulum_recording, servo_recording
 from pendulab.data import Recording, load_recording
 from pendulab.identification import (
     CRITICAL_SETTLING_CONSTANT,
@@ -28,17 +38,7 @@ from pendulab.identification import (
     identify_plant,
     identify_servo,
 )
-from pendulab.plants import second_order_poles
 from pendulab.published import get
-from pendulab.synthesis import (
-    Experiment,
-    ImuTruth,
-    PendulumTruth,
-    PotentiometerTruth,
-    ServoTruth,
-    TruthModel,
-    simulate_experiment,
-)
 
 
 def natural_frequency_and_damping(poles):
@@ -50,7 +50,8 @@ def natural_frequency_and_damping(poles):
 
 def ar_estimate(theta, sample_time, estimator):
     return natural_frequency_and_damping(
-        discrete_to_continuous_poles(ar_discrete_poles(estimator(theta)), sample_time))
+        discrete_to_continuous_poles(ar_discrete_poles(estimator(theta)), sample_time)
+    )
 
 
 # =========================================================================== pendulum
@@ -66,7 +67,9 @@ PENDULUM_CASES = [
 @pytest.mark.parametrize("wn, zeta, ts, angle", PENDULUM_CASES)
 @pytest.mark.parametrize("seed", [11, 12])
 def test_identify_pendulum_accuracy(wn, zeta, ts, angle, seed):
-    recording = pendulum_recording(wn, zeta, ts, angle=angle, duration=20.0, noise=NOISE_SD, seed=seed)
+    recording = pendulum_recording(
+        wn, zeta, ts, angle=angle, duration=20.0, noise=NOISE_SD, seed=seed
+    )
     result = identify_pendulum(recording)
     assert result.natural_frequency == pytest.approx(wn, rel=0.005)
     assert result.damping_ratio == pytest.approx(zeta, rel=0.10)
@@ -81,7 +84,9 @@ def test_identify_pendulum_tolerates_an_offset():
     # A constant offset of the rest angle (sensor mounting) must not move omega_n or zeta.
     wn, zeta, ts = 6.0, 0.03, 0.01
     recording = pendulum_recording(wn, zeta, ts, angle=0.2, seed=5)
-    shifted = Recording.from_arrays("offset", kind="pendulum", t=recording.t, theta=recording["theta"] + 0.05)
+    shifted = Recording.from_arrays(
+        "offset", kind="pendulum", t=recording.t, theta=recording["theta"] + 0.05
+    )
     fit = identify_pendulum(shifted).fit
     assert fit.natural_frequency == pytest.approx(wn, rel=0.005)
     assert fit.damping_ratio == pytest.approx(zeta, rel=0.10)
@@ -108,20 +113,27 @@ def test_ar_least_squares_is_badly_biased_by_white_noise(wn, zeta, angle):
     assert abs(zeta_iv - zeta) < abs(zeta_ols - zeta)
 
 
-@pytest.mark.parametrize("wn, zeta, ts", [(5.0, 0.05, 0.02), (12.0, 0.01, 0.005), (3.0, 0.005, 0.01)])
+@pytest.mark.parametrize(
+    "wn, zeta, ts", [(5.0, 0.05, 0.02), (12.0, 0.01, 0.005), (3.0, 0.005, 0.01)]
+)
 def test_ar_without_noise_recovers_exact_poles(wn, zeta, ts):
     # Tiny swing: sin(theta) = theta to ~1e-7; the integrator is accurate to ~1e-10.
     recording = pendulum_recording(wn, zeta, ts, angle=1e-3, noise=0.0, duration=10.0)
-    poles = discrete_to_continuous_poles(ar_discrete_poles(ar2_least_squares(recording["theta"])), ts)
+    poles = discrete_to_continuous_poles(
+        ar_discrete_poles(ar2_least_squares(recording["theta"])), ts
+    )
     truth = second_order_poles(wn, zeta)
     truth = truth[np.argsort(-truth.imag)]
     np.testing.assert_allclose(poles, truth, rtol=0, atol=1e-5 * wn)
     # The exact discrete poles are exp(p Ts) (zero-order hold of a free response).
-    np.testing.assert_allclose(ar_discrete_poles(ar2_least_squares(recording["theta"])), np.exp(truth * ts),
-                               atol=1e-7)
+    np.testing.assert_allclose(
+        ar_discrete_poles(ar2_least_squares(recording["theta"])), np.exp(truth * ts), atol=1e-7
+    )
 
 
-@pytest.mark.parametrize("sigma, wd, ts", [(0.18, 7.87, 0.01), (0.5, 20.0, 0.002), (0.02, 3.0, 0.05)])
+@pytest.mark.parametrize(
+    "sigma, wd, ts", [(0.18, 7.87, 0.01), (0.5, 20.0, 0.002), (0.02, 3.0, 0.05)]
+)
 def test_ar2_is_exact_on_a_sampled_damped_cosine(sigma, wd, ts):
     t = np.arange(3000) * ts
     x = np.exp(-sigma * t) * np.cos(wd * t)
@@ -166,8 +178,11 @@ def test_reported_uncertainty_is_honest():
     reported value is off by a factor of 2 or more.
     """
     wn, zeta, ts = 5.0, 0.05, 0.02
-    truth = TruthModel(pendulum=PendulumTruth(wn, zeta, quadratic_drag=0.0),
-                       imu=ImuTruth(white_noise=NOISE_SD, complementary_filter=False), sample_time=ts)
+    truth = TruthModel(
+        pendulum=PendulumTruth(wn, zeta, quadratic_drag=0.0),
+        imu=ImuTruth(white_noise=NOISE_SD, complementary_filter=False),
+        sample_time=ts,
+    )
     # A small swing keeps the model linear, so the residuals are the white sensor noise.
     experiment = Experiment("free", "pendulum", 20.0, initial_angle=0.05)
     wns, wn_stds, zetas, zeta_stds = [], [], [], []
@@ -213,8 +228,9 @@ def test_servo_step_from_a_non_zero_level():
     # A linear servo holding u0 sits at phi = dc u0; a step of size c from there moves like a step from 0.
     pole, dc, delay, ts, u0, c = -14.0, 1.1, 0.04, 0.01, 0.3, -np.pi / 6
     base = servo_recording(pole, dc, delay, ts, c, seed=33)
-    shifted = Recording.from_arrays("shifted", kind="servo", t=base.t, u=base["u"] + u0,
-                                    phi=base["phi"] + dc * u0)
+    shifted = Recording.from_arrays(
+        "shifted", kind="servo", t=base.t, u=base["u"] + u0, phi=base["phi"] + dc * u0
+    )
     fit = fit_critically_damped_servo(shifted)
     assert fit.pole == pytest.approx(pole, rel=0.03)
     assert fit.dc_gain == pytest.approx(dc, rel=0.02)
@@ -253,14 +269,16 @@ def test_identify_servo_averages_per_step_fits():
     assert len(result.steps) == 3
     assert [s.source for s in result.steps] == [r.source for r in recordings]
     assert result.pole == pytest.approx(np.mean([f.pole for f in singles]), rel=1e-12)
-    assert result.gain == pytest.approx(np.mean([f.dc_gain * f.pole**2 for f in singles]), rel=1e-12)
+    assert result.gain == pytest.approx(
+        np.mean([f.dc_gain * f.pole**2 for f in singles]), rel=1e-12
+    )
     assert result.delay == pytest.approx(max(f.delay for f in singles), rel=1e-12)
     assert result.dc_gain == pytest.approx(result.gain / result.pole**2, rel=1e-12)
     # ... and the averages are right.
     assert result.pole == pytest.approx(pole, rel=0.03)
     assert result.gain == pytest.approx(dc * pole**2, rel=0.07)
     assert abs(result.delay - 0.058) <= ts
-    for step, (u, _, _) in zip(result.steps, steps):
+    for step, (u, _, _) in zip(result.steps, steps, strict=False):
         assert step.step.amplitude == pytest.approx(u)
         assert step.step.time == pytest.approx(1.0)
 
@@ -282,7 +300,9 @@ def test_free_fit_of_delayed_critical_response_is_underdamped(pole, delay):
     assert free.damping_ratio < 1
     # The overshoot is the textbook exp(-pi zeta / sqrt(1 - zeta^2)) of the fitted pair.
     zeta = free.beta / (2 * np.sqrt(free.alpha))
-    assert free.overshoot == pytest.approx(100 * np.exp(-np.pi * zeta / np.sqrt(1 - zeta**2)), rel=1e-9)
+    assert free.overshoot == pytest.approx(
+        100 * np.exp(-np.pi * zeta / np.sqrt(1 - zeta**2)), rel=1e-9
+    )
     assert free.dc_gain == pytest.approx(1.0, rel=0.02)
 
 
@@ -326,20 +346,26 @@ def test_identify_plant_recovers_gain_and_delays():
         servo=ServoTruth(pole_ccw=pole, pole_cw=pole, dc_gain_ccw=dc, dc_gain_cw=dc),
         imu=ImuTruth(white_noise=NOISE_SD, complementary_filter=False),
         potentiometer=PotentiometerTruth(noise=NOISE_SD, resolution=0.0),
-        plant_gain=K, sample_time=ts,
+        plant_gain=K,
+        sample_time=ts,
     )
     # Small commands keep the pendulum within a few degrees (linear); delays off the grid.
     steps = [(0.05, 0.023), (-0.05, 0.047), (0.08, 0.061), (-0.08, 0.034)]
     recordings = []
     for i, (u, delay) in enumerate(steps):
-        frame = simulate_experiment(truth, Experiment(f"plant{i}", "plant", 8.0, command=u, delay=delay), seed=60 + i)
-        recordings.append(Recording.from_arrays(f"plant{i}", kind="plant", t=frame["t"], u=frame["u"],
-                                                theta=frame["theta"]))
+        frame = simulate_experiment(
+            truth, Experiment(f"plant{i}", "plant", 8.0, command=u, delay=delay), seed=60 + i
+        )
+        recordings.append(
+            Recording.from_arrays(
+                f"plant{i}", kind="plant", t=frame["t"], u=frame["u"], theta=frame["theta"]
+            )
+        )
     gamma = dc * pole**2
     result = identify_plant(recordings, gamma, pole, 2 * zeta * wn, wn**2)
     assert result.plant_gain == pytest.approx(K, rel=0.03)
     assert result.numerator_gain == pytest.approx(result.plant_gain * gamma, rel=1e-12)
-    for fit, (u, delay) in zip(result.steps, steps):
+    for fit, (u, delay) in zip(result.steps, steps, strict=False):
         assert abs(fit.delay - delay) <= ts
         assert fit.gain == pytest.approx(K, rel=0.05)
         assert fit.step.amplitude == pytest.approx(u)
@@ -356,8 +382,12 @@ def test_identify_plant_needs_recordings():
 
 
 # =========================================================================== shipped data
-SERVO_FILES = ["servo_step_plus_pi_6.csv", "servo_step_minus_pi_6.csv",
-               "servo_step_plus_pi_9.csv", "servo_step_minus_pi_9.csv"]
+SERVO_FILES = [
+    "servo_step_plus_pi_6.csv",
+    "servo_step_minus_pi_6.csv",
+    "servo_step_plus_pi_9.csv",
+    "servo_step_minus_pi_9.csv",
+]
 PLANT_FILES = [name.replace("servo", "plant") for name in SERVO_FILES]
 
 
@@ -367,7 +397,9 @@ def published(key):
 
 @pytest.fixture(scope="module")
 def shipped_pendulum():
-    return identify_pendulum(load_recording(pendulab.data_path("pendulum_free_response.csv"), "pendulum"))
+    return identify_pendulum(
+        load_recording(pendulab.data_path("pendulum_free_response.csv"), "pendulum")
+    )
 
 
 @pytest.fixture(scope="module")

@@ -15,22 +15,7 @@ import control as ct
 import numpy as np
 import pandas as pd
 import pytest
-
-import pendulab
 from conftest import NOISE_SD, servo_recording
-from pendulab.data import MissingFileError, Recording
-from pendulab.identification import (
-    CRITICAL_SETTLING_CONSTANT,
-    critical_settling_constant,
-    PlantIdentification,
-    identify_plant,
-    identify_rig,
-    identify_servo,
-    local_damping,
-    noise_sensitivity,
-    peak_envelope,
-    simulate_free_response,
-)
 from pendulab.plants import pendulum_tf
 from pendulab.synthesis import (
     REFERENCE_TRUTH,
@@ -41,6 +26,21 @@ from pendulab.synthesis import (
     ServoTruth,
     TruthModel,
     simulate_experiment,
+)
+
+import pendulab
+from pendulab.data import MissingFileError, Recording
+from pendulab.identification import (
+    CRITICAL_SETTLING_CONSTANT,
+    PlantIdentification,
+    critical_settling_constant,
+    identify_plant,
+    identify_rig,
+    identify_servo,
+    local_damping,
+    noise_sensitivity,
+    peak_envelope,
+    simulate_free_response,
 )
 
 
@@ -109,7 +109,9 @@ def test_peak_envelope_of_a_damped_cosine():
 def test_peak_envelope_ignores_crossings_closer_than_three_samples():
     # A three-sample glitch through zero in the middle of a half-swing makes crossings one sample
     # apart; those tiny segments must not count as half-swings with a peak of 1e-4.
-    t = np.arange(0.0, 10.0, 0.01)  # whole periods, so the rest value (median of the last tenth) is 0
+    t = np.arange(
+        0.0, 10.0, 0.01
+    )  # whole periods, so the rest value (median of the last tenth) is 0
     x = np.cos(2 * np.pi * t)
     x[100:103] = [-1e-4, 1e-4, -1e-4]
     times, peaks = peak_envelope(t, x)
@@ -130,14 +132,21 @@ def test_local_damping_of_a_linear_oscillator_is_constant(zeta):
     # value, relative to the swing, is no longer negligible.)
     large = frame["amplitude"] > 0.01
     assert large.sum() >= 25
-    np.testing.assert_allclose(frame.loc[large, "damping_ratio"], zeta / np.sqrt(1 - zeta**2), rtol=2e-3)
-    np.testing.assert_allclose(frame.loc[large, "damping_ratio"], zeta, rtol=0.01 if zeta < 0.02 else 0.002 + zeta**2)
+    np.testing.assert_allclose(
+        frame.loc[large, "damping_ratio"], zeta / np.sqrt(1 - zeta**2), rtol=2e-3
+    )
+    np.testing.assert_allclose(
+        frame.loc[large, "damping_ratio"], zeta, rtol=0.01 if zeta < 0.02 else 0.002 + zeta**2
+    )
     assert np.all(np.diff(frame["amplitude"]) < 0)
     assert np.all(np.diff(frame["time"]) > 0)
     # Geometric mean of two peaks = the envelope at their mean time.
     sigma, wd = zeta * wn, wn * np.sqrt(1 - zeta**2)
-    np.testing.assert_allclose(frame.loc[large, "amplitude"],
-                               (wd / wn) * np.exp(-sigma * frame.loc[large, "time"]), rtol=1e-3)
+    np.testing.assert_allclose(
+        frame.loc[large, "amplitude"],
+        (wd / wn) * np.exp(-sigma * frame.loc[large, "time"]),
+        rtol=1e-3,
+    )
 
 
 def test_local_damping_with_an_offset():
@@ -150,7 +159,9 @@ def test_local_damping_with_an_offset():
     np.testing.assert_allclose(frame["damping_ratio"], zeta, rtol=0.01)
     # The amplitude is measured from the rest value, not from zero.
     sigma, wd = zeta * wn, wn * np.sqrt(1 - zeta**2)
-    np.testing.assert_allclose(frame["amplitude"], (wd / wn) * np.exp(-sigma * frame["time"]), rtol=0.01)
+    np.testing.assert_allclose(
+        frame["amplitude"], (wd / wn) * np.exp(-sigma * frame["time"]), rtol=0.01
+    )
 
 
 def test_local_damping_of_a_linear_oscillator_that_ends_mid_swing():
@@ -163,8 +174,11 @@ def test_local_damping_of_a_linear_oscillator_that_ends_mid_swing():
 
 def test_local_damping_grows_with_amplitude_under_quadratic_drag():
     # The truth model with aerodynamic drag: equivalent zeta = zeta_v + 4 c A / (3 pi).
-    truth = TruthModel(pendulum=PendulumTruth(2 * np.pi, 0.005, quadratic_drag=0.2),
-                       imu=ImuTruth(white_noise=0.0, complementary_filter=False), sample_time=0.002)
+    truth = TruthModel(
+        pendulum=PendulumTruth(2 * np.pi, 0.005, quadratic_drag=0.2),
+        imu=ImuTruth(white_noise=0.0, complementary_filter=False),
+        sample_time=0.002,
+    )
     frame = simulate_experiment(truth, Experiment("free", "pendulum", 20.0, initial_angle=0.3))
     local = local_damping(frame["t"].to_numpy(), frame["theta"].to_numpy())
     assert local["damping_ratio"].iloc[0] > 2 * local["damping_ratio"].iloc[-1]
@@ -185,10 +199,19 @@ def clean_free_response():
 def test_noise_sensitivity_without_noise_every_estimator_is_exact(clean_free_response):
     t, theta, zeta, wn = clean_free_response
     frame = noise_sensitivity(t, theta, [0.0], repetitions=2)
-    assert list(frame.columns) == ["noise_std", "estimator", "repetition", "natural_frequency", "damping_ratio"]
+    assert list(frame.columns) == [
+        "noise_std",
+        "estimator",
+        "repetition",
+        "natural_frequency",
+        "damping_ratio",
+    ]
     assert len(frame) == 1 * 2 * 3
-    assert set(frame["estimator"]) == {"AR(2) least squares", "AR(2) instrumental variables",
-                                       "damped-sinusoid fit"}
+    assert set(frame["estimator"]) == {
+        "AR(2) least squares",
+        "AR(2) instrumental variables",
+        "damped-sinusoid fit",
+    }
     np.testing.assert_allclose(frame["natural_frequency"], wn, rtol=1e-6)
     np.testing.assert_allclose(frame["damping_ratio"], zeta, rtol=1e-5)
 
@@ -202,12 +225,16 @@ def test_noise_sensitivity_layout_and_determinism(clean_free_response):
     counts = first.groupby(["noise_std", "estimator"]).size()
     assert (counts == 2).all() and len(counts) == 6
     assert sorted(set(first["repetition"])) == [0, 1]
-    pd.testing.assert_frame_equal(first, noise_sensitivity(t, theta, levels, repetitions=2, seed=3))
+    pd.testing.assert_frame_equal(
+        first, noise_sensitivity(t, theta, levels, repetitions=2, seed=3)
+    )
     other = noise_sensitivity(t, theta, levels, repetitions=2, seed=4)
     noisy = first["noise_std"] > 0
     assert not np.allclose(first.loc[noisy, "damping_ratio"], other.loc[noisy, "damping_ratio"])
     # The noise-free rows do not depend on the seed.
-    np.testing.assert_allclose(first.loc[~noisy, "natural_frequency"], other.loc[~noisy, "natural_frequency"])
+    np.testing.assert_allclose(
+        first.loc[~noisy, "natural_frequency"], other.loc[~noisy, "natural_frequency"]
+    )
 
 
 def test_noise_sensitivity_shows_the_least_squares_bias(clean_free_response):
@@ -226,7 +253,9 @@ def test_simulate_free_response_matches_the_closed_form(angle, rate):
     sigma, wd = zeta * wn, wn * np.sqrt(1 - zeta**2)
     t = 5.0 + np.arange(0.0, 4.0, 0.01)  # the time origin is the first sample
     tau = t - t[0]
-    expected = np.exp(-sigma * tau) * (angle * np.cos(wd * tau) + (rate + sigma * angle) / wd * np.sin(wd * tau))
+    expected = np.exp(-sigma * tau) * (
+        angle * np.cos(wd * tau) + (rate + sigma * angle) / wd * np.sin(wd * tau)
+    )
     got = simulate_free_response(pendulum_tf(wn, zeta), t, angle, rate)
     np.testing.assert_allclose(np.ravel(got), expected, atol=1e-8)
 
@@ -258,15 +287,27 @@ SERVO_COMMANDS = (0.5, -0.35)
 
 @pytest.fixture(scope="module")
 def servo():
-    recordings = [servo_recording(SERVO_POLE, SERVO_DC, SERVO_DELAY, SERVO_TS, u, seed=i)
-                  for i, u in enumerate(SERVO_COMMANDS)]
+    recordings = [
+        servo_recording(SERVO_POLE, SERVO_DC, SERVO_DELAY, SERVO_TS, u, seed=i)
+        for i, u in enumerate(SERVO_COMMANDS)
+    ]
     return identify_servo(recordings)
 
 
 def test_servo_table(servo):
     table = servo.table()
-    assert list(table.columns) == ["recording", "u (rad)", "free poles (rad/s)", "free overshoot (%)", "t_s (s)",
-                                   "-4/t_s (rad/s)", "critical p (rad/s)", "gamma", "DC gain", "dead time (s)"]
+    assert list(table.columns) == [
+        "recording",
+        "u (rad)",
+        "free poles (rad/s)",
+        "free overshoot (%)",
+        "t_s (s)",
+        "-4/t_s (rad/s)",
+        "critical p (rad/s)",
+        "gamma",
+        "DC gain",
+        "dead time (s)",
+    ]
     assert len(table) == len(SERVO_COMMANDS)
     np.testing.assert_allclose(table["u (rad)"], SERVO_COMMANDS, atol=1e-4)
     np.testing.assert_allclose(table["critical p (rad/s)"], SERVO_POLE, rtol=0.02)
@@ -274,8 +315,9 @@ def test_servo_table(servo):
     np.testing.assert_allclose(table["gamma"], SERVO_DC * SERVO_POLE**2, rtol=0.05)
     np.testing.assert_allclose(table["dead time (s)"], SERVO_DELAY, atol=SERVO_TS)
     # t_s from the step: the dead time plus x / omega of a double pole.
-    np.testing.assert_allclose(table["t_s (s)"], SERVO_DELAY + CRITICAL_SETTLING_CONSTANT / -SERVO_POLE,
-                               atol=3 * SERVO_TS)
+    np.testing.assert_allclose(
+        table["t_s (s)"], SERVO_DELAY + CRITICAL_SETTLING_CONSTANT / -SERVO_POLE, atol=3 * SERVO_TS
+    )
     np.testing.assert_allclose(table["-4/t_s (rad/s)"], -4 / table["t_s (s)"], rtol=2e-3)
     # The free two-pole fit of a delayed critical response is underdamped: complex poles, overshoot.
     assert (table["free overshoot (%)"] > 0).all()
@@ -285,8 +327,9 @@ def test_servo_table(servo):
 def test_servo_settling_time_is_the_mean_over_steps(servo):
     per_step = [s.settling.settling_time for s in servo.steps]
     assert servo.settling_time == pytest.approx(np.mean(per_step), rel=1e-12)
-    assert servo.settling_time == pytest.approx(SERVO_DELAY + CRITICAL_SETTLING_CONSTANT / -SERVO_POLE,
-                                                abs=3 * SERVO_TS)
+    assert servo.settling_time == pytest.approx(
+        SERVO_DELAY + CRITICAL_SETTLING_CONSTANT / -SERVO_POLE, abs=3 * SERVO_TS
+    )
 
 
 def test_servo_to_dict(servo):
@@ -297,16 +340,19 @@ def test_servo_to_dict(servo):
     assert d["critical"]["dc_gain"] == pytest.approx(servo.gain / servo.pole**2, rel=1e-12)
     assert d["delay"] == max(s.critical.delay for s in servo.steps)
     assert d["settling_rule"]["settling_time"] == pytest.approx(servo.settling_time)
-    assert d["settling_rule"]["pole"] == pytest.approx(np.mean([-4 / s.settling.settling_time
-                                                                for s in servo.steps]), rel=1e-12)
+    assert d["settling_rule"]["pole"] == pytest.approx(
+        np.mean([-4 / s.settling.settling_time for s in servo.steps]), rel=1e-12
+    )
     assert d["settling_rule"]["pole_exact"] == pytest.approx(
-        np.mean([-CRITICAL_SETTLING_CONSTANT / s.settling.settling_time for s in servo.steps]), rel=1e-12)
+        np.mean([-CRITICAL_SETTLING_CONSTANT / s.settling.settling_time for s in servo.steps]),
+        rel=1e-12,
+    )
     assert len(d["free"]["poles"]) == len(SERVO_COMMANDS)
     for pair in d["free"]["poles"]:
         (re1, im1), (re2, im2) = pair
         assert re1 == pytest.approx(re2) and im1 == pytest.approx(-im2) and im1 > 0
     assert len(d["per_step"]) == len(SERVO_COMMANDS)
-    for step, u in zip(d["per_step"], SERVO_COMMANDS):
+    for step, u in zip(d["per_step"], SERVO_COMMANDS, strict=False):
         assert step["step_amplitude"] == pytest.approx(u)
         assert step["critical"]["pole"] == pytest.approx(SERVO_POLE, rel=0.02)
     # Plain numbers only: it survives a JSON round trip.
@@ -327,34 +373,51 @@ def plant_recordings():
         servo=ServoTruth(pole_ccw=POLE, pole_cw=POLE, dc_gain_ccw=DC, dc_gain_cw=DC),
         imu=ImuTruth(white_noise=NOISE_SD, complementary_filter=False),
         potentiometer=PotentiometerTruth(noise=NOISE_SD, resolution=0.0),
-        plant_gain=K, sample_time=TS,
+        plant_gain=K,
+        sample_time=TS,
     )
     recordings = []
     for i, (u, delay) in enumerate(PLANT_STEPS):
-        frame = simulate_experiment(truth, Experiment(f"plant{i}", "plant", 8.0, command=u, delay=delay),
-                                    seed=80 + i)
-        recordings.append(Recording.from_arrays(f"folder/plant{i}.csv", kind="plant", t=frame["t"],
-                                                u=frame["u"], theta=frame["theta"]))
+        frame = simulate_experiment(
+            truth, Experiment(f"plant{i}", "plant", 8.0, command=u, delay=delay), seed=80 + i
+        )
+        recordings.append(
+            Recording.from_arrays(
+                f"folder/plant{i}.csv",
+                kind="plant",
+                t=frame["t"],
+                u=frame["u"],
+                theta=frame["theta"],
+            )
+        )
     return recordings
 
 
 # The fits below are the slow part of this file; each is made once, inside one test, so that
 # pytest-xdist does not repeat them on every worker that runs a test needing them.
 def test_damping_refit_from_above_recovers_a1_K_and_the_per_step_table(plant_recordings):
-    refit = identify_plant(plant_recordings, GAMMA, POLE, 2 * A1_TRUE, WN**2, fit_pendulum_damping=True)
+    refit = identify_plant(
+        plant_recordings, GAMMA, POLE, 2 * A1_TRUE, WN**2, fit_pendulum_damping=True
+    )
     assert refit.pendulum_a1 == pytest.approx(A1_TRUE, rel=0.05)
     assert refit.plant_gain == pytest.approx(K, rel=0.03)
     assert refit.pendulum_a0 == WN**2
     assert refit.servo_gain == GAMMA and refit.servo_pole == POLE
     assert refit.numerator_gain == pytest.approx(refit.plant_gain * GAMMA, rel=1e-15)
-    for fit, (u, delay) in zip(refit.steps, PLANT_STEPS):
+    for fit, (_u, delay) in zip(refit.steps, PLANT_STEPS, strict=False):
         assert abs(fit.delay - delay) <= TS
     # delay: the worst step.
     assert refit.delay == max(s.delay for s in refit.steps)
     assert refit.delay == pytest.approx(max(d for _, d in PLANT_STEPS), abs=TS)
     # table(): one row per step.
     table = refit.table()
-    assert list(table.columns) == ["recording", "u (rad)", "dead time (s)", "own K", "error over 5 s (%)"]
+    assert list(table.columns) == [
+        "recording",
+        "u (rad)",
+        "dead time (s)",
+        "own K",
+        "error over 5 s (%)",
+    ]
     assert len(table) == len(PLANT_STEPS)
     assert list(table["recording"]) == [f"plant{i}" for i in range(len(PLANT_STEPS))]
     np.testing.assert_allclose(table["u (rad)"], [u for u, _ in PLANT_STEPS], atol=1e-4)
@@ -363,7 +426,7 @@ def test_damping_refit_from_above_recovers_a1_K_and_the_per_step_table(plant_rec
     # The error column: 100 ||y - K y1|| / ||y|| over the window after the step, recomputed here.
     for window in (5.0, 2.0):
         column = refit.table(window)[f"error over {window:g} s (%)"]
-        for value, s in zip(column, refit.steps):
+        for value, s in zip(column, refit.steps, strict=False):
             inside = (s.t >= s.step.time) & (s.t < s.step.time + window)
             residual = s.measured[inside] - refit.plant_gain * s.unit_response[inside]
             expected = 100 * np.linalg.norm(residual) / np.linalg.norm(s.measured[inside])
@@ -372,10 +435,14 @@ def test_damping_refit_from_above_recovers_a1_K_and_the_per_step_table(plant_rec
 
 
 def test_damping_refit_from_below_and_the_bias_without_it(plant_recordings):
-    result = identify_plant(plant_recordings, GAMMA, POLE, 0.5 * A1_TRUE, WN**2, fit_pendulum_damping=True)
+    result = identify_plant(
+        plant_recordings, GAMMA, POLE, 0.5 * A1_TRUE, WN**2, fit_pendulum_damping=True
+    )
     assert result.pendulum_a1 == pytest.approx(A1_TRUE, rel=0.05)
     assert result.plant_gain == pytest.approx(K, rel=0.03)
-    wrong = identify_plant(plant_recordings, GAMMA, POLE, 2 * A1_TRUE, WN**2, fit_pendulum_damping=False)
+    wrong = identify_plant(
+        plant_recordings, GAMMA, POLE, 2 * A1_TRUE, WN**2, fit_pendulum_damping=False
+    )
     assert wrong.pendulum_a1 == 2 * A1_TRUE
     # The resonant part scales like K / a1: doubling a1 pushes |K| up far beyond the refit's 3 %.
     assert abs(wrong.plant_gain / K - 1) > 0.15
@@ -384,16 +451,20 @@ def test_damping_refit_from_below_and_the_bias_without_it(plant_recordings):
 
 def test_plant_models_agree():
     gain, gamma, p, a1, a0 = -0.9, 240.0, -14.7, 0.3, 62.0
-    result = PlantIdentification(plant_gain=gain, servo_gain=gamma, servo_pole=p, pendulum_a1=a1,
-                                 pendulum_a0=a0, steps=[])
+    result = PlantIdentification(
+        plant_gain=gain, servo_gain=gamma, servo_pole=p, pendulum_a1=a1, pendulum_a0=a0, steps=[]
+    )
     tf, ss = result.transfer_function, result.state_space
     # Same characteristic polynomial; the double servo pole makes the eigenvalues themselves
     # sensitive at the sqrt(machine epsilon) level, hence the absolute tolerance on them.
     expected_den = np.polymul([1, -2 * p, p**2], [1, a1, a0])
     np.testing.assert_allclose(np.poly(np.asarray(ss.A)), expected_den, rtol=1e-10)
     np.testing.assert_allclose(tf.den[0][0] / tf.den[0][0][0], expected_den, rtol=1e-12)
-    np.testing.assert_allclose(np.sort_complex(np.linalg.eigvals(np.asarray(ss.A))),
-                               np.sort_complex(tf.poles()), atol=1e-5)
+    np.testing.assert_allclose(
+        np.sort_complex(np.linalg.eigvals(np.asarray(ss.A))),
+        np.sort_complex(tf.poles()),
+        atol=1e-5,
+    )
     for w in (0.5, 7.9, 14.7, 60.0):
         s = 1j * w
         by_hand = gain * gamma * s**2 / ((s - p) ** 2 * (s**2 + a1 * s + a0))

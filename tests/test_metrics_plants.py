@@ -10,10 +10,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import sympy as sp
+from pendulab.plants import pendulum_linearization, pendulum_period_ratio, pendulum_tf
 from scipy.integrate import solve_ivp
 
 from pendulab.metrics import best_scale, fit_percent, percent_error, rms
-from pendulab.plants import pendulum_linearization, pendulum_period_ratio, pendulum_tf
 from pendulab.published import CLAIMS, claims_table, get, lab_report_state_space
 
 
@@ -103,9 +103,14 @@ def test_period_ratio_is_one_at_zero_amplitude():
 def test_period_ratio_small_amplitude_series(amplitude):
     # T/T0 = 1 + a^2/16 + 11 a^4/3072 + O(a^6); the a^6 coefficient is 173/737280.
     series = 1 + amplitude**2 / 16 + 11 * amplitude**4 / 3072
-    assert pendulum_period_ratio(amplitude) == pytest.approx(series, abs=amplitude**6 * 173 / 737280 * 1.5 + 1e-15)
+    assert pendulum_period_ratio(amplitude) == pytest.approx(
+        series, abs=amplitude**6 * 173 / 737280 * 1.5 + 1e-15
+    )
     # The error is really O(a^6): the a^4 term matters at this accuracy.
-    assert abs(pendulum_period_ratio(amplitude) - (1 + amplitude**2 / 16)) > 0.5 * 11 * amplitude**4 / 3072
+    assert (
+        abs(pendulum_period_ratio(amplitude) - (1 + amplitude**2 / 16))
+        > 0.5 * 11 * amplitude**4 / 3072
+    )
 
 
 def _integrated_period_ratio(amplitude: float) -> float:
@@ -116,20 +121,31 @@ def _integrated_period_ratio(amplitude: float) -> float:
 
     turn.direction = 1.0  # theta_dot goes back up through zero at the far extreme: half a period
     turn.terminal = True
-    solution = solve_ivp(lambda _t, x: [x[1], -np.sin(x[0])], (0.0, 100.0), [amplitude, 0.0],
-                         events=turn, rtol=1e-12, atol=1e-13, method="DOP853")
+    solution = solve_ivp(
+        lambda _t, x: [x[1], -np.sin(x[0])],
+        (0.0, 100.0),
+        [amplitude, 0.0],
+        events=turn,
+        rtol=1e-12,
+        atol=1e-13,
+        method="DOP853",
+    )
     half = solution.t_events[0][0]
     return 2 * half / (2 * np.pi)
 
 
 @pytest.mark.parametrize("amplitude", [0.3, 1.0, np.pi / 2, 2.5, 3.0])
 def test_period_ratio_matches_integrated_pendulum(amplitude):
-    assert pendulum_period_ratio(amplitude) == pytest.approx(_integrated_period_ratio(amplitude), rel=1e-8)
+    assert pendulum_period_ratio(amplitude) == pytest.approx(
+        _integrated_period_ratio(amplitude), rel=1e-8
+    )
 
 
 def test_period_ratio_known_value_and_symmetry():
     # 90 degrees: 2 K(1/2) / pi with K(1/2) = 1.8540746773013719.
-    assert pendulum_period_ratio(np.pi / 2) == pytest.approx(2 * 1.8540746773013719 / np.pi, rel=1e-14)
+    assert pendulum_period_ratio(np.pi / 2) == pytest.approx(
+        2 * 1.8540746773013719 / np.pi, rel=1e-14
+    )
     assert pendulum_period_ratio(-0.7) == pytest.approx(pendulum_period_ratio(0.7), rel=1e-15)
     amplitudes = np.linspace(0.0, 3.0, 31)
     ratios = [pendulum_period_ratio(a) for a in amplitudes]
@@ -151,7 +167,14 @@ def _symbols():
 
 
 def test_linearization_keys(linearization):
-    assert set(linearization) == {"nonlinear", "linear", "A", "B", "state_equation", "transfer_function"}
+    assert set(linearization) == {
+        "nonlinear",
+        "linear",
+        "A",
+        "B",
+        "state_equation",
+        "transfer_function",
+    }
 
 
 def test_nonlinear_equation_is_newtons_law(linearization):
@@ -164,7 +187,12 @@ def test_nonlinear_equation_is_newtons_law(linearization):
 def test_linear_equation_replaces_sine_by_its_argument(linearization):
     t, s, m, l, g, b, theta, tau = _symbols()
     nonlinear, linear = linearization["nonlinear"], linearization["linear"]
-    assert sp.simplify((linear.lhs - linear.rhs) - (nonlinear.lhs - nonlinear.rhs).subs(sp.sin(theta), theta)) == 0
+    assert (
+        sp.simplify(
+            (linear.lhs - linear.rhs) - (nonlinear.lhs - nonlinear.rhs).subs(sp.sin(theta), theta)
+        )
+        == 0
+    )
     assert not linear.has(sp.sin)
 
 
@@ -181,7 +209,9 @@ def test_state_equation_is_x_dot_equals_A_x_plus_B_tau(linearization):
     x = sp.Matrix([theta, theta.diff(t)])
     assert sp.simplify(eq.lhs.doit() - x.diff(t)) == sp.zeros(2, 1)
     rhs = sp.Matrix(eq.rhs.doit())
-    expected = sp.Matrix([theta.diff(t), (tau - b * theta.diff(t) - m * g * l * theta) / (m * l**2)])
+    expected = sp.Matrix(
+        [theta.diff(t), (tau - b * theta.diff(t) - m * g * l * theta) / (m * l**2)]
+    )
     assert sp.simplify(rhs - expected) == sp.zeros(2, 1)
 
 
@@ -208,7 +238,11 @@ def test_transfer_function_with_numbers_matches_pendulum_tf(linearization):
 
 # =========================================================================== published
 def test_claims_table_statuses():
-    rows = [("p.stable", "poles", True), ("pd.formula", "algebra", False), ("pi.u_ramps", "sim", None)]
+    rows = [
+        ("p.stable", "poles", True),
+        ("pd.formula", "algebra", False),
+        ("pi.u_ramps", "sim", None),
+    ]
     table = claims_table(rows)
     assert list(table.columns) == ["claim", "section", "our evidence", "status"]
     assert list(table["status"]) == ["reproduced", "does not hold", "partly"]
@@ -230,12 +264,17 @@ def test_claims_table_rejects_a_status_other_than_true_false_none():
 
 def test_lab_report_state_space_entries():
     sys = lab_report_state_space()
-    v = lambda key: get(key).value
+    def v(key):
+        return get(key).value
     A = np.asarray(sys.A)
-    expected = np.array([[0, 1, 0, 0],
-                         [-61.8768, -0.3136, 222.1301, 26.9333],
-                         [0, 0, 0, 1],
-                         [0, 0, -272.0799, -38.9897]])
+    expected = np.array(
+        [
+            [0, 1, 0, 0],
+            [-61.8768, -0.3136, 222.1301, 26.9333],
+            [0, 0, 0, 1],
+            [0, 0, -272.0799, -38.9897],
+        ]
+    )
     np.testing.assert_array_equal(A, expected)
     np.testing.assert_array_equal(np.asarray(sys.B).ravel(), [0, -222.1488, 0, 240.9646])
     np.testing.assert_array_equal(np.asarray(sys.C), [[1, 0, 0, 0]])
@@ -248,8 +287,11 @@ def test_lab_report_state_space_poles_and_transfer_function():
     sys = lab_report_state_space()
     # Block triangular: the pendulum's and the servo's second-order factors.
     expected = np.concatenate([np.roots([1, 0.3136, 61.8768]), np.roots([1, 38.9897, 272.0799])])
-    np.testing.assert_allclose(np.sort_complex(np.linalg.eigvals(np.asarray(sys.A))),
-                               np.sort_complex(expected), rtol=1e-10)
+    np.testing.assert_allclose(
+        np.sort_complex(np.linalg.eigvals(np.asarray(sys.A))),
+        np.sort_complex(expected),
+        rtol=1e-10,
+    )
     # The servo poles are real and distinct (about -9.1 and -29.9 rad/s), not a double pole.
     servo = np.sort(np.roots([1, 38.9897, 272.0799]).real)
     assert servo[0] == pytest.approx(-29.9, abs=0.1) and servo[1] == pytest.approx(-9.1, abs=0.1)
@@ -266,7 +308,9 @@ def test_lab_report_state_space_poles_and_transfer_function():
 def test_comparison_table_method_column_is_blank_where_a_row_gives_none():
     from pendulab.published import comparison_table
 
-    table = comparison_table([("servo.pole", -14.6789, None, "critically damped fit"), ("servo.gain", 240.9646)])
+    table = comparison_table(
+        [("servo.pole", -14.6789, None, "critically damped fit"), ("servo.gain", 240.9646)]
+    )
     assert list(table["method"]) == ["critically damped fit", ""]
     assert list(table["status"]) == ["reproduced", "reproduced"]
     # Without any method the column is absent.

@@ -8,8 +8,6 @@ from __future__ import annotations
 import control as ct
 import numpy as np
 import pytest
-
-from pendulab.delay import delayed_step_response
 from pendulab.plants import (
     critically_damped_servo_tf,
     full_plant_ss,
@@ -19,6 +17,8 @@ from pendulab.plants import (
     second_order_poles,
     servo_tf,
 )
+
+from pendulab.delay import delayed_step_response
 
 # A full plant that is not the report's: K, gamma, p, a1, a0.
 K, GAMMA, P, A1, A0 = -0.7, 150.0, -12.0, 0.3, 60.0
@@ -46,7 +46,9 @@ def test_full_plant_tf_poles_zeros_and_gain():
     G = full_plant_tf(K, GAMMA, P, A1, A0)
     expected_poles = np.concatenate([[P, P], pendulum_pole_pair(A1, A0)])
     # A double pole is only known to ~sqrt(eps) relative after root finding.
-    np.testing.assert_allclose(sorted_complex(G.poles()), sorted_complex(expected_poles), atol=1e-5)
+    np.testing.assert_allclose(
+        sorted_complex(G.poles()), sorted_complex(expected_poles), atol=1e-5
+    )
     np.testing.assert_allclose(G.zeros(), [0.0, 0.0], atol=1e-12)
     num = np.trim_zeros(np.asarray(G.num[0][0], float), "f")
     den = np.asarray(G.den[0][0], float)
@@ -126,7 +128,9 @@ def test_servo_and_pendulum_tf():
 
 
 # --------------------------------------------------------------------------- poles
-@pytest.mark.parametrize("wn, zeta", [(7.9, 0.01), (3.0, 0.5), (12.0, 0.99), (5.0, 1.5), (2.0, 3.0)])
+@pytest.mark.parametrize(
+    "wn, zeta", [(7.9, 0.01), (3.0, 0.5), (12.0, 0.99), (5.0, 1.5), (2.0, 3.0)]
+)
 def test_poles_to_natural_frequency_inverts_second_order_poles(wn, zeta):
     poles = second_order_poles(wn, zeta)
     w, z = poles_to_natural_frequency(poles)
@@ -134,11 +138,16 @@ def test_poles_to_natural_frequency_inverts_second_order_poles(wn, zeta):
     assert z == pytest.approx(zeta, rel=1e-10)
     # And the poles themselves, by hand: roots of s^2 + 2 zeta wn s + wn^2.
     if zeta < 1:
-        expected = [complex(-zeta * wn, wn * np.sqrt(1 - zeta**2)), complex(-zeta * wn, -wn * np.sqrt(1 - zeta**2))]
+        expected = [
+            complex(-zeta * wn, wn * np.sqrt(1 - zeta**2)),
+            complex(-zeta * wn, -wn * np.sqrt(1 - zeta**2)),
+        ]
     else:
         r = wn * np.sqrt(zeta**2 - 1)
         expected = [-zeta * wn + r, -zeta * wn - r]
-    np.testing.assert_allclose(sorted_complex(poles), sorted_complex(expected), rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(
+        sorted_complex(poles), sorted_complex(expected), rtol=1e-12, atol=1e-12
+    )
 
 
 def test_second_order_poles_upper_first():
@@ -157,8 +166,11 @@ def test_poles_to_natural_frequency_rejects_bad_input():
 SERVO = critically_damped_servo_tf(GAMMA, P)
 
 
-@pytest.mark.parametrize("system", [SERVO, full_plant_tf(K, GAMMA, P, A1, A0), servo_tf(50.0, 2.0, 40.0)],
-                         ids=["servo", "full plant", "underdamped"])
+@pytest.mark.parametrize(
+    "system",
+    [SERVO, full_plant_tf(K, GAMMA, P, A1, A0), servo_tf(50.0, 2.0, 40.0)],
+    ids=["servo", "full plant", "underdamped"],
+)
 def test_zero_delay_matches_control_step_response(system):
     t = np.arange(400) * 0.01
     ours = delayed_step_response(system, t, step_time=0.0)
@@ -178,8 +190,9 @@ def test_whole_sample_delay_shifts_by_n_samples(n):
     assert shifted[50 + n + 1] != 0.0
 
 
-@pytest.mark.parametrize("delay, step_time, amplitude", [(0.0234, 1.0, 0.5), (0.0234, 0.0, -0.3),
-                                                         (0.0567, 0.503, 1.0)])
+@pytest.mark.parametrize(
+    "delay, step_time, amplitude", [(0.0234, 1.0, 0.5), (0.0234, 0.0, -0.3), (0.0567, 0.503, 1.0)]
+)
 def test_fractional_delay_matches_analytic_response(delay, step_time, amplitude):
     ts = 0.01
     t = np.arange(300) * ts
@@ -218,4 +231,6 @@ def test_delayed_step_response_rejects_bad_input():
     with pytest.raises(ValueError, match="continuous"):
         delayed_step_response(ct.tf([1.0], [1.0, -0.5], 0.01), t, 0.0)
     with pytest.raises(ValueError, match="single"):
-        delayed_step_response(ct.ss(np.eye(2) * -1, np.eye(2), np.eye(2), np.zeros((2, 2))), t, 0.0)
+        delayed_step_response(
+            ct.ss(np.eye(2) * -1, np.eye(2), np.eye(2), np.zeros((2, 2))), t, 0.0
+        )

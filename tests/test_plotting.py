@@ -90,7 +90,7 @@ def test_plot_series_lines_labels_and_degrees(no_warnings):
     assert returned is ax
     lines = ax.get_lines()
     assert [line.get_label() for line in lines] == list(series)
-    for line, values in zip(lines, series.values()):
+    for line, values in zip(lines, series.values(), strict=False):
         np.testing.assert_allclose(line.get_xdata(), t)
         np.testing.assert_allclose(line.get_ydata(), np.rad2deg(values))
     assert ax.get_xlabel() == "time (s)"
@@ -105,8 +105,14 @@ def test_plot_series_lines_labels_and_degrees(no_warnings):
 def test_plot_series_in_radians_without_legend(no_warnings):
     fig, ax = plotting.figure()
     t = np.arange(5.0)
-    plotting.plot_series(ax, t, {"a": [0.0, 1.0, 2.0, 3.0, 4.0]}, degrees=False, legend=False,
-                         ylabel="command (rad)")
+    plotting.plot_series(
+        ax,
+        t,
+        {"a": [0.0, 1.0, 2.0, 3.0, 4.0]},
+        degrees=False,
+        legend=False,
+        ylabel="command (rad)",
+    )
     draw(fig)
     np.testing.assert_allclose(ax.get_lines()[0].get_ydata(), [0, 1, 2, 3, 4])
     assert ax.get_legend() is None
@@ -154,9 +160,15 @@ def test_plot_series_xlim_of_a_flat_signal_still_gives_a_valid_range(no_warnings
 # =========================================================================== plot_response_grid
 def _panels(n):
     t = np.linspace(0.0, 3.0, 301)
-    return [{"title": f"panel {i}", "t": t,
-             "series": {"recording": 0.01 * i * np.sin(t), "model": 0.01 * i * np.cos(t)},
-             **({"xlim": (1.0, 2.0)} if i == 1 else {})} for i in range(n)]
+    return [
+        {
+            "title": f"panel {i}",
+            "t": t,
+            "series": {"recording": 0.01 * i * np.sin(t), "model": 0.01 * i * np.cos(t)},
+            **({"xlim": (1.0, 2.0)} if i == 1 else {}),
+        }
+        for i in range(n)
+    ]
 
 
 def test_plot_response_grid(no_warnings):
@@ -179,7 +191,9 @@ def test_plot_response_grid_one_column(no_warnings):
     draw(fig)
     assert len(fig.axes) == 2 and len(visible_axes(fig)) == 2
     assert all(ax.get_ylabel() == "rad" for ax in fig.axes)
-    np.testing.assert_allclose(fig.axes[1].get_lines()[0].get_ydata(), 0.01 * np.sin(np.linspace(0, 3, 301)))
+    np.testing.assert_allclose(
+        fig.axes[1].get_lines()[0].get_ydata(), 0.01 * np.sin(np.linspace(0, 3, 301))
+    )
     assert tuple(fig.get_size_inches()) == pytest.approx((7.0, 4.0))
 
 
@@ -191,9 +205,13 @@ def _sensitivity_frame(sample_times=None):
         for level in (0.0, 1e-3, 2e-3):
             for e, name in enumerate(estimators):
                 for repetition in range(2):
-                    row = {"noise_std": level, "estimator": name, "repetition": repetition,
-                           "natural_frequency": 7.0 + e * level * 100 + repetition * 0.01,
-                           "damping_ratio": 0.02 + e * level}
+                    row = {
+                        "noise_std": level,
+                        "estimator": name,
+                        "repetition": repetition,
+                        "natural_frequency": 7.0 + e * level * 100 + repetition * 0.01,
+                        "damping_ratio": 0.02 + e * level,
+                    }
                     if ts is not None:
                         row["sample_time"] = ts
                     rows.append(row)
@@ -211,12 +229,16 @@ def test_plot_noise_sensitivity_one_panel(no_warnings):
     assert [line.get_label() for line in lines[:3]] == list(frame["estimator"].unique())
     # x in degrees; y the median over repetitions.
     np.testing.assert_allclose(lines[0].get_xdata(), np.rad2deg([0.0, 1e-3, 2e-3]))
-    np.testing.assert_allclose(lines[2].get_ydata(), 7.0 + 2 * np.array([0.0, 1e-3, 2e-3]) * 100 + 0.005)
+    np.testing.assert_allclose(
+        lines[2].get_ydata(), 7.0 + 2 * np.array([0.0, 1e-3, 2e-3]) * 100 + 0.005
+    )
     assert len(ax.collections) == 3  # min-max bands
     assert ax.get_ylabel() == "natural frequency (rad/s)"
     assert ax.get_xlabel() == "sensor noise std (deg)"
     assert len(fig.legends) == 1
-    assert legend_labels(fig.legends[0]) == list(frame["estimator"].unique()) + ["noise-free value"]
+    assert legend_labels(fig.legends[0]) == list(frame["estimator"].unique()) + [
+        "noise-free value"
+    ]
 
 
 def test_plot_noise_sensitivity_panels_by_sample_time(no_warnings):
@@ -232,8 +254,13 @@ def test_plot_noise_sensitivity_panels_by_sample_time(no_warnings):
 
 # =========================================================================== plot_local_damping
 def test_plot_local_damping(no_warnings):
-    frame = pd.DataFrame({"time": [1.0, 2.0, 3.0], "amplitude": [0.3, 0.2, 0.1],
-                          "damping_ratio": [0.03, 0.02, 0.012]})
+    frame = pd.DataFrame(
+        {
+            "time": [1.0, 2.0, 3.0],
+            "amplitude": [0.3, 0.2, 0.1],
+            "damping_ratio": [0.03, 0.02, 0.012],
+        }
+    )
     fig = plotting.plot_local_damping(frame, {"free-response fit": 0.02, "report": 0.0228})
     draw(fig)
     assert len(fig.axes) == 1
@@ -245,14 +272,21 @@ def test_plot_local_damping(no_warnings):
     np.testing.assert_allclose(lines[1].get_ydata(), [0.02, 0.02])
     assert ax.get_xscale() == "log"
     assert ax.get_xlabel() == "swing amplitude (deg)" and ax.get_ylabel() == "damping ratio"
-    assert legend_labels(fig.legends[0]) == ["recording, peak to peak", "free-response fit", "report"]
+    assert legend_labels(fig.legends[0]) == [
+        "recording, peak to peak",
+        "free-response fit",
+        "report",
+    ]
 
 
 def test_plot_local_damping_with_curves(no_warnings):
-    frame = pd.DataFrame({"time": [1.0, 2.0], "amplitude": [0.3, 0.2], "damping_ratio": [0.03, 0.02]})
+    frame = pd.DataFrame(
+        {"time": [1.0, 2.0], "amplitude": [0.3, 0.2], "damping_ratio": [0.03, 0.02]}
+    )
     amplitudes = np.array([0.1, 0.2, 0.4])
-    fig = plotting.plot_local_damping(frame, {"constant": 0.02},
-                                      curves={"truth": (amplitudes, 0.01 + 0.05 * amplitudes)})
+    fig = plotting.plot_local_damping(
+        frame, {"constant": 0.02}, curves={"truth": (amplitudes, 0.01 + 0.05 * amplitudes)}
+    )
     draw(fig)
     lines = fig.axes[0].get_lines()
     assert len(lines) == 3
@@ -262,7 +296,9 @@ def test_plot_local_damping_with_curves(no_warnings):
 
 
 def test_plot_local_damping_without_lines(no_warnings):
-    frame = pd.DataFrame({"time": [1.0, 2.0], "amplitude": [0.3, 0.2], "damping_ratio": [0.03, 0.02]})
+    frame = pd.DataFrame(
+        {"time": [1.0, 2.0], "amplitude": [0.3, 0.2], "damping_ratio": [0.03, 0.02]}
+    )
     fig = plotting.plot_local_damping(frame)
     draw(fig)
     assert len(fig.axes[0].get_lines()) == 1
@@ -284,9 +320,13 @@ def test_plot_bode(no_warnings):
     # 2 responses + the 0 dB line + 3 marks on top; 2 responses + 3 marks below.
     assert len(top.get_lines()) == 2 + 1 + 3
     assert len(bottom.get_lines()) == 2 + 3
-    np.testing.assert_allclose(top.get_lines()[0].get_ydata(), -10 * np.log10(1 + w**2), rtol=1e-12)
+    np.testing.assert_allclose(
+        top.get_lines()[0].get_ydata(), -10 * np.log10(1 + w**2), rtol=1e-12
+    )
     # Unwrapped phase of the delayed response: -atan(w) - 0.1 w, in degrees (beyond -180 at the top).
-    np.testing.assert_allclose(bottom.get_lines()[1].get_ydata(), np.rad2deg(-np.arctan(w) - 0.1 * w), atol=1e-9)
+    np.testing.assert_allclose(
+        bottom.get_lines()[1].get_ydata(), np.rad2deg(-np.arctan(w) - 0.1 * w), atol=1e-9
+    )
     assert bottom.get_lines()[1].get_ydata().min() < -180
     # Each mark is labelled once in the legend.
     assert legend_labels(top.get_legend()) == ["first order", "delayed", "crossover", "limit"]
@@ -308,8 +348,14 @@ def test_plot_root_locus(no_warnings):
     gains = np.linspace(0, 10, 50)
     # s^2 + 2 s + k = 0: two branches, meeting at -1 then going vertical.
     loci = np.array([np.roots([1, 2, k]) for k in gains])
-    fig = plotting.plot_root_locus(loci, poles=[0.0, -2.0], zeros=[], marked={"k = 5": np.roots([1, 2, 5])},
-                                   xlim=(-3, 1), ylim=(-4, 4))
+    fig = plotting.plot_root_locus(
+        loci,
+        poles=[0.0, -2.0],
+        zeros=[],
+        marked={"k = 5": np.roots([1, 2, 5])},
+        xlim=(-3, 1),
+        ylim=(-4, 4),
+    )
     draw(fig)
     assert len(fig.axes) == 1
     ax = fig.axes[0]
@@ -325,8 +371,17 @@ def test_plot_root_locus(no_warnings):
 # =========================================================================== plot_xy
 def test_plot_xy(no_warnings):
     x = np.array([1.0, 10.0, 100.0])
-    fig = plotting.plot_xy(x, {"a": [1.0, 2.0, 3.0], "b": [3.0, 2.0, 1.0]}, xlabel="kp", ylabel="peak",
-                           logx=True, logy=True, hlines={"limit": 2.5}, vlines={"max": 50.0}, markers=True)
+    fig = plotting.plot_xy(
+        x,
+        {"a": [1.0, 2.0, 3.0], "b": [3.0, 2.0, 1.0]},
+        xlabel="kp",
+        ylabel="peak",
+        logx=True,
+        logy=True,
+        hlines={"limit": 2.5},
+        vlines={"max": 50.0},
+        markers=True,
+    )
     draw(fig)
     assert len(fig.axes) == 1
     ax = fig.axes[0]

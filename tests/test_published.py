@@ -91,13 +91,21 @@ def test_comparison_table_statuses():
     np.testing.assert_allclose(table["difference (%)"], expected_percent, atol=0.006)
     assert list(table["section"]) == ["§2.2.1", "§2.2.1", "§2.3.1", "§2.3.1"]
     assert list(table["quantity"])[2] == pole.description
-    assert set(table.columns) >= {"quantity", "section", "published", "reproduced", "unit",
-                                  "difference (%)", "status"}
+    assert set(table.columns) >= {
+        "quantity",
+        "section",
+        "published",
+        "reproduced",
+        "unit",
+        "difference (%)",
+        "status",
+    }
 
 
 def test_comparison_table_complex_value():
-    table = comparison_table([("pendulum.discrete_pole", 0.9951 + 0.0786j),
-                              ("pendulum.discrete_pole", 0.95 + 0.0785j)])
+    table = comparison_table(
+        [("pendulum.discrete_pole", 0.9951 + 0.0786j), ("pendulum.discrete_pole", 0.95 + 0.0785j)]
+    )
     # |0.0001j| / |0.9951 + 0.0785j| = 1e-4 / 0.99819 is within 1 %; 0.0451 / 0.99819 is not.
     assert list(table["status"]) == ["reproduced", "differs: unexplained"]
     assert "j" in table["published"][0]
@@ -154,7 +162,9 @@ def test_ar_coefficients_give_the_printed_discrete_pole():
     assert round(z.real, 4) == printed.real
     # c1 and c2 are printed with 4 decimals; over that rounding box the imaginary part
     # ranges over [lo, hi], and the printed 0.0785 (itself +/- 5e-5) must overlap it.
-    corners = [math.sqrt(-(c2 + d2) - (c1 + d1) ** 2 / 4) for d1 in (-5e-5, 5e-5) for d2 in (-5e-5, 5e-5)]
+    corners = [
+        math.sqrt(-(c2 + d2) - (c1 + d1) ** 2 / 4) for d1 in (-5e-5, 5e-5) for d2 in (-5e-5, 5e-5)
+    ]
     assert min(corners) - 5e-5 <= printed.imag <= max(corners) + 5e-5
     c = check("pendulum.discrete_pole")
     assert complex(c.recomputed) == pytest.approx(z, abs=1e-12)
@@ -164,8 +174,12 @@ def test_ar_coefficients_give_the_printed_discrete_pole():
 def test_pendulum_pole_checks():
     c1, c2, ts = 1.9902, -0.9964, 0.01
     z = complex(c1 / 2, math.sqrt(-c2 - c1**2 / 4))
-    assert check("pendulum.pole_imag").recomputed == pytest.approx(math.atan2(z.imag, z.real) / ts, rel=1e-12)
-    assert check("pendulum.pole_real").recomputed == pytest.approx(math.log(-c2) / (2 * ts), rel=1e-12)
+    assert check("pendulum.pole_imag").recomputed == pytest.approx(
+        math.atan2(z.imag, z.real) / ts, rel=1e-12
+    )
+    assert check("pendulum.pole_real").recomputed == pytest.approx(
+        math.log(-c2) / (2 * ts), rel=1e-12
+    )
     # -0.18032 vs printed -0.1792 is 0.6 %, inside what the 4-decimal rounding of b allows (1.4 %).
     assert check("pendulum.pole_real").consistent
     assert check("pendulum.a1").recomputed == pytest.approx(2 * 0.1792)
@@ -193,7 +207,7 @@ def test_consistency_table_status():
     table = consistency_table()
     checks = consistency_checks()
     assert len(table) == len(checks)
-    for status, c in zip(table["status"], checks):
+    for status, c in zip(table["status"], checks, strict=False):
         if c.consistent:
             assert status == "consistent"
         else:

@@ -13,6 +13,13 @@ from __future__ import annotations
 import control as ct
 import numpy as np
 import pytest
+from pendulab.synthesis import (
+    REFERENCE_TRUTH,
+    ImuTruth,
+    LoopExperiment,
+    TruthModel,
+    simulate_loop_experiment,
+)
 from scipy.linalg import expm
 from scipy.optimize import brentq, linear_sum_assignment
 
@@ -29,13 +36,6 @@ from pendulab.simulation import (
     loop_is_stable,
     loop_stability,
     simulate_sampled_loop,
-)
-from pendulab.synthesis import (
-    REFERENCE_TRUTH,
-    ImuTruth,
-    LoopExperiment,
-    TruthModel,
-    simulate_loop_experiment,
 )
 
 TS = 0.01
@@ -67,8 +67,11 @@ def applied_command(result):
 
 
 # --------------------------------------------------------------------------- agreement with the linear loop
-LINEAR = [PID(kp=KP, output_limit=None), PID(kp=KP, ki=KI, output_limit=None),
-          PID(kp=KP, kd=KD, derivative_filter=0.01, output_limit=None)]
+LINEAR = [
+    PID(kp=KP, output_limit=None),
+    PID(kp=KP, ki=KI, output_limit=None),
+    PID(kp=KP, kd=KD, derivative_filter=0.01, output_limit=None),
+]
 
 
 @pytest.mark.parametrize("method", METHODS)
@@ -77,12 +80,19 @@ LINEAR = [PID(kp=KP, output_limit=None), PID(kp=KP, ki=KI, output_limit=None),
 def test_simulation_equals_forced_response_of_the_discrete_loop(pid, method, dead_time):
     n = 301
     reference = step(n, 50, 0.1)
-    result = simulate_sampled_loop(PLANT, pid.implementation(TS, method), (n - 1) * TS, reference=reference,
-                                   dead_time_samples=dead_time)
+    result = simulate_sampled_loop(
+        PLANT,
+        pid.implementation(TS, method),
+        (n - 1) * TS,
+        reference=reference,
+        dead_time_samples=dead_time,
+    )
     theta, measured = outputs(result)
     np.testing.assert_allclose(result.time, np.arange(n) * TS, rtol=0, atol=1e-12)
     loop = discrete_loop(PLANT, pid.discretize(TS, method), dead_time)
-    expected = np.asarray(ct.forced_response(loop, T=result.time, U=reference).outputs, float).ravel()
+    expected = np.asarray(
+        ct.forced_response(loop, T=result.time, U=reference).outputs, float
+    ).ravel()
     peak = np.max(np.abs(expected))
     assert peak > 0.01  # the step does move the pendulum
     np.testing.assert_allclose(theta, expected, rtol=0, atol=1e-9 * peak)
@@ -95,8 +105,11 @@ def test_discrete_loop_matches_the_hand_closed_loop():
     A, B, C = np.asarray(PLANT.A), np.asarray(PLANT.B), np.asarray(PLANT.C)
     Ad, Bd = zoh(A, B, TS)
     z = np.exp(1j * np.array([0.02, 0.08, 0.3, 1.0, 3.0]))
-    for pid, method, n in [(PID(kp=KP), "tustin", 0), (PID(kp=KP, ki=KI), "backward_diff", 6),
-                           (PID(kp=KP, kd=KD, derivative_filter=0.01), "zoh", 3)]:
+    for pid, method, n in [
+        (PID(kp=KP), "tustin", 0),
+        (PID(kp=KP, ki=KI), "backward_diff", 6),
+        (PID(kp=KP, kd=KD, derivative_filter=0.01), "zoh", 3),
+    ]:
         g = np.array([(C @ np.linalg.solve(zi * np.eye(4) - Ad, Bd))[0, 0] for zi in z])
         c = np.asarray(pid.discretize(TS, method)(z), complex).ravel()
         L = g * c * z ** (-n)
@@ -106,8 +119,12 @@ def test_discrete_loop_matches_the_hand_closed_loop():
 
 def test_output_limit_bounds_the_applied_command():
     n = 401
-    result = simulate_sampled_loop(PLANT, PID(kp=KP, ki=KI).implementation(TS, "tustin"), (n - 1) * TS,
-                                   reference=step(n, 20, 0.5))
+    result = simulate_sampled_loop(
+        PLANT,
+        PID(kp=KP, ki=KI).implementation(TS, "tustin"),
+        (n - 1) * TS,
+        reference=step(n, 20, 0.5),
+    )
     u = applied_command(result)
     assert np.max(np.abs(u)) <= LIMIT
     assert np.sum(np.abs(u) == LIMIT) > 100  # the integrator drives it into saturation
@@ -120,15 +137,27 @@ def test_open_loop_dead_time_shifts_by_whole_samples(method, n_delay):
     n = 301
     reference = step(n, 50, 0.2)
     controller = PID(kp=KP, ki=KI, kd=KD, derivative_filter=0.01).implementation(TS, method)
-    base = simulate_sampled_loop(PLANT, controller, (n - 1) * TS, reference=reference, feedback=False)
-    late = simulate_sampled_loop(PLANT, controller, (n - 1) * TS, reference=reference, feedback=False,
-                                 dead_time_samples=n_delay)
+    base = simulate_sampled_loop(
+        PLANT, controller, (n - 1) * TS, reference=reference, feedback=False
+    )
+    late = simulate_sampled_loop(
+        PLANT,
+        controller,
+        (n - 1) * TS,
+        reference=reference,
+        feedback=False,
+        dead_time_samples=n_delay,
+    )
     theta0, theta = outputs(base)[0], outputs(late)[0]
     assert np.max(np.abs(theta0)) > 0.05
     np.testing.assert_allclose(theta[n_delay:], theta0[:-n_delay], rtol=0, atol=1e-15)
-    np.testing.assert_array_equal(theta[: 51 + n_delay], 0.0)  # command at sample 50, applied n later
+    np.testing.assert_array_equal(
+        theta[: 51 + n_delay], 0.0
+    )  # command at sample 50, applied n later
     assert theta[52 + n_delay] != 0.0
-    np.testing.assert_array_equal(applied_command(late)[n_delay:], applied_command(base)[:-n_delay])
+    np.testing.assert_array_equal(
+        applied_command(late)[n_delay:], applied_command(base)[:-n_delay]
+    )
     np.testing.assert_array_equal(applied_command(late)[: 50 + n_delay], 0.0)
 
 
@@ -136,10 +165,20 @@ def test_open_loop_dead_time_shifts_by_whole_samples(method, n_delay):
 def test_open_loop_p_is_the_exact_delayed_step_response(n_delay):
     # u = kp r, a step of kp * 0.2 at 0.5 s reaching the plant n samples later; a ZOH step is exact.
     n = 301
-    result = simulate_sampled_loop(PLANT, PID(kp=KP).implementation(TS, "backward_diff"), (n - 1) * TS,
-                                   reference=step(n, 50, 0.2), feedback=False, dead_time_samples=n_delay)
-    expected = delayed_step_response(G, result.time, step_time=0.5, amplitude=KP * 0.2, delay=n_delay * TS)
-    np.testing.assert_allclose(outputs(result)[0], expected, rtol=0, atol=1e-9 * np.max(np.abs(expected)))
+    result = simulate_sampled_loop(
+        PLANT,
+        PID(kp=KP).implementation(TS, "backward_diff"),
+        (n - 1) * TS,
+        reference=step(n, 50, 0.2),
+        feedback=False,
+        dead_time_samples=n_delay,
+    )
+    expected = delayed_step_response(
+        G, result.time, step_time=0.5, amplitude=KP * 0.2, delay=n_delay * TS
+    )
+    np.testing.assert_allclose(
+        outputs(result)[0], expected, rtol=0, atol=1e-9 * np.max(np.abs(expected))
+    )
 
 
 def test_dead_time_must_be_non_negative():
@@ -153,12 +192,20 @@ def test_dead_time_must_be_non_negative():
 STATE_SPACE = lab_report_state_space()  # states theta, theta_dot, phi, phi_dot
 
 
-@pytest.mark.parametrize("pid, method", [(PID(kp=KP), "backward_diff"), (PID(kp=KP, kd=KD), "backward_diff"),
-                                         (PID(kp=KP, ki=KI), "tustin")], ids=["P", "PD", "PI"])
+@pytest.mark.parametrize(
+    "pid, method",
+    [
+        (PID(kp=KP), "backward_diff"),
+        (PID(kp=KP, kd=KD), "backward_diff"),
+        (PID(kp=KP, ki=KI), "tustin"),
+    ],
+    ids=["P", "PD", "PI"],
+)
 def test_kick_starts_the_response_at_the_kick_time(pid, method):
     kick = np.array([0.0, 1.0, 0.0, 0.0])  # 1 rad/s of pendulum angular velocity
-    result = simulate_sampled_loop(STATE_SPACE, pid.implementation(TS, method), 3.0, kick_time=0.5,
-                                   kick_state=kick)
+    result = simulate_sampled_loop(
+        STATE_SPACE, pid.implementation(TS, method), 3.0, kick_time=0.5, kick_state=kick
+    )
     theta = outputs(result)[0]
     np.testing.assert_array_equal(theta[:51], 0.0)  # the angle is continuous: still 0 at the tap
     np.testing.assert_array_equal(np.asarray(result.states)[:, :50], 0.0)
@@ -172,20 +219,32 @@ def test_kick_starts_the_response_at_the_kick_time(pid, method):
     assert theta[51] == pytest.approx(np.exp(-sigma * TS) * np.sin(wd * TS) / wd, rel=1e-10)
     assert np.max(np.abs(theta)) > 0.05
     # And a tap at 0.5 s is the response from that initial state, 50 samples late.
-    from_rest = simulate_sampled_loop(STATE_SPACE, pid.implementation(TS, method), 2.5, initial_state=kick)
+    from_rest = simulate_sampled_loop(
+        STATE_SPACE, pid.implementation(TS, method), 2.5, initial_state=kick
+    )
     np.testing.assert_allclose(theta[50:], outputs(from_rest)[0], rtol=0, atol=1e-15)
 
 
 def test_kick_state_must_match_the_plant():
     with pytest.raises(ValueError, match="kick_state"):
-        simulate_sampled_loop(STATE_SPACE, PID(kp=KP).implementation(TS), 1.0, kick_time=0.5, kick_state=[1.0])
+        simulate_sampled_loop(
+            STATE_SPACE, PID(kp=KP).implementation(TS), 1.0, kick_time=0.5, kick_state=[1.0]
+        )
 
 
 # --------------------------------------------------------------------------- noise
 def test_noise_is_seeded():
     controller = PID(kp=KP, ki=KI).implementation(TS, "tustin")
-    run = lambda seed: simulate_sampled_loop(STATE_SPACE, controller, 10.0, measurement_noise=0.001, seed=seed,
-                                             kick_time=1.0, kick_state=[0.0, 0.5, 0.0, 0.0])
+    def run(seed):
+        return simulate_sampled_loop(
+            STATE_SPACE,
+            controller,
+            10.0,
+            measurement_noise=0.001,
+            seed=seed,
+            kick_time=1.0,
+            kick_state=[0.0, 0.5, 0.0, 0.0],
+        )
     a, b, c = run(1), run(1), run(2)
     np.testing.assert_array_equal(np.asarray(a.outputs), np.asarray(b.outputs))
     np.testing.assert_array_equal(np.asarray(a.inputs), np.asarray(b.inputs))
@@ -201,7 +260,10 @@ def test_noise_is_seeded():
 def test_imu_noise_is_seeded():
     imu = ImuModel(gyro_noise=0.001, accelerometer_noise=0.004)
     controller = PID(kp=KP).implementation(TS, "backward_diff")
-    run = lambda seed: np.asarray(simulate_sampled_loop(PLANT, controller, 2.0, imu=imu, seed=seed).outputs)
+    def run(seed):
+        return np.asarray(
+            simulate_sampled_loop(PLANT, controller, 2.0, imu=imu, seed=seed).outputs
+        )
     np.testing.assert_array_equal(run(5), run(5))
     assert np.all(run(5)[1] != run(6)[1])
 
@@ -220,9 +282,13 @@ def imu_bias_offset(a, bias, ts):
 @pytest.mark.parametrize("bias", [0.01, -0.05])
 def test_gyro_bias_gives_a_constant_offset(bias):
     imu = ImuModel(filter_coefficient=0.98, gyro_bias=bias)
-    result = simulate_sampled_loop(PLANT, PID(kp=KP).implementation(TS, "backward_diff"), 10.0, imu=imu)
+    result = simulate_sampled_loop(
+        PLANT, PID(kp=KP).implementation(TS, "backward_diff"), 10.0, imu=imu
+    )
     theta, measured = outputs(result)
-    expected = imu_bias_offset(0.98, bias, TS)  # 0.98 * 0.01 * 0.01 / 0.02 = 0.0049 rad for b = 0.01
+    expected = imu_bias_offset(
+        0.98, bias, TS
+    )  # 0.98 * 0.01 * 0.01 / 0.02 = 0.0049 rad for b = 0.01
     assert abs(expected) > 0.004
     np.testing.assert_allclose(measured[-100:], expected, rtol=1e-4)
     # The true angle returns to 0; what is left of the transient after 9 s is ~|z|^900 ~ 1e-4 of its
@@ -234,14 +300,19 @@ def test_gyro_bias_gives_a_constant_offset(bias):
 
 def test_filter_coefficient_sets_the_offset():
     imu = ImuModel(filter_coefficient=0.9, gyro_bias=0.05)
-    result = simulate_sampled_loop(PLANT, PID(kp=KP).implementation(TS, "backward_diff"), 10.0, imu=imu)
-    np.testing.assert_allclose(outputs(result)[1][-100:], 0.9 * 0.05 * TS / 0.1, rtol=1e-4)  # 0.0045 rad
+    result = simulate_sampled_loop(
+        PLANT, PID(kp=KP).implementation(TS, "backward_diff"), 10.0, imu=imu
+    )
+    np.testing.assert_allclose(
+        outputs(result)[1][-100:], 0.9 * 0.05 * TS / 0.1, rtol=1e-4
+    )  # 0.0045 rad
 
 
 def test_calibration_removes_the_bias():
     imu = ImuModel(gyro_bias=0.05, calibration_samples=100)
-    result = simulate_sampled_loop(PLANT, PID(kp=KP).implementation(TS, "backward_diff"), 10.0, imu=imu,
-                                   reference=0.02)
+    result = simulate_sampled_loop(
+        PLANT, PID(kp=KP).implementation(TS, "backward_diff"), 10.0, imu=imu, reference=0.02
+    )
     theta, measured = outputs(result)
     # The report's start-up routine: the controller waits while the IMU calibrates (documented).
     np.testing.assert_array_equal(applied_command(result)[:100], 0.0)
@@ -260,8 +331,9 @@ def test_calibration_removes_the_bias_within_noise():
     offset = imu_bias_offset(0.98, 0.05, TS)  # 0.0245 rad
     for seed in (1, 2):
         raw = simulate_sampled_loop(PLANT, controller, 10.0, imu=ImuModel(**noisy), seed=seed)
-        calibrated = simulate_sampled_loop(PLANT, controller, 10.0, imu=ImuModel(**noisy, calibration_samples=100),
-                                           seed=seed)
+        calibrated = simulate_sampled_loop(
+            PLANT, controller, 10.0, imu=ImuModel(**noisy, calibration_samples=100), seed=seed
+        )
         # The filtered accelerometer noise has s.d. 0.004 sqrt((1 - a)/(1 + a)) = 4e-4 rad, correlated
         # over ~50 samples, so a 5 s mean is known to ~2e-4 rad; 1e-3 is five times that.
         raw_error = outputs(raw)[1][-500:] - outputs(raw)[0][-500:]
@@ -291,7 +363,7 @@ def hand_loop_matrix(b, a, n_delay):
     nx = len(A)
 
     def one_step(v):
-        x, w, d = v[:nx], v[nx:nx + m], v[nx + m:]
+        x, w, d = v[:nx], v[nx : nx + m], v[nx + m :]
         e = -(C @ x)
         u = b[0] * e + (w[0] if m else 0.0)  # transposed direct form II
         w_next = [b[i + 1] * e - a[i + 1] * u + (w[i + 1] if i + 1 < m else 0.0) for i in range(m)]
@@ -395,8 +467,12 @@ def crossings():
 
 def test_hand_loop_is_the_report_loop():
     w = np.array([0.3, 3.0, 7.9, 20.0, 300.0])
-    np.testing.assert_allclose(np.asarray((KP * G)(1j * w), complex).ravel(), hand_loop(w), rtol=1e-12)
-    np.testing.assert_allclose(np.exp(1j * hand_phase(w, 0.0)), hand_loop(w) / np.abs(hand_loop(w)), atol=1e-12)
+    np.testing.assert_allclose(
+        np.asarray((KP * G)(1j * w), complex).ravel(), hand_loop(w), rtol=1e-12
+    )
+    np.testing.assert_allclose(
+        np.exp(1j * hand_phase(w, 0.0)), hand_loop(w) / np.abs(hand_loop(w)), atol=1e-12
+    )
 
 
 @pytest.mark.parametrize("delay", [0.0, 0.065])
@@ -404,8 +480,12 @@ def test_gain_crossovers_and_phase_margins(crossings, delay):
     found = crossings[delay]
     # |L| = 1 once below and once above the pendulum's resonance sqrt(a0) = 7.88 rad/s.
     resonance = np.sqrt(A0)
-    excess = lambda w: np.log(np.abs(hand_loop(w)))
-    expected = [brentq(excess, 0.1, resonance, xtol=1e-13), brentq(excess, resonance, 1000.0, xtol=1e-13)]
+    def excess(w):
+        return np.log(np.abs(hand_loop(w)))
+    expected = [
+        brentq(excess, 0.1, resonance, xtol=1e-13),
+        brentq(excess, resonance, 1000.0, xtol=1e-13),
+    ]
     np.testing.assert_allclose(found.gain_crossovers, expected, rtol=1e-6)
     # The delay does not move them (|e^{-jw tau}| = 1), it only takes phase.
     margins = wrap_degrees(180.0 + np.rad2deg(hand_phase(np.array(expected), delay)))
@@ -434,8 +514,13 @@ def test_phase_crossovers_with_the_design_delay(crossings):
     np.testing.assert_allclose(residual, 0.0, atol=1e-6)
     # And none is missing: the hand phase falls monotonically from ~pi, crossing -pi - 2 pi m once for
     # each m with -pi - 2 pi m above its value at 1000 rad/s (the end of the search band).
-    levels = -np.pi - 2 * np.pi * np.arange(0, int(np.floor((hand_phase(1000.0, 0.065) + np.pi) / (-2 * np.pi))) + 1)
-    expected = [brentq(lambda f: hand_phase(f, 0.065) - level, 0.01, 1000.0, xtol=1e-12) for level in levels]
+    levels = -np.pi - 2 * np.pi * np.arange(
+        0, int(np.floor((hand_phase(1000.0, 0.065) + np.pi) / (-2 * np.pi))) + 1
+    )
+    expected = [
+        brentq(lambda f: hand_phase(f, 0.065) - level, 0.01, 1000.0, xtol=1e-12)
+        for level in levels
+    ]
     assert len(w) == len(expected) == 11
     np.testing.assert_allclose(w, expected, rtol=1e-6)
     # The first is the one that matters: about 19.9 rad/s, with gain margin 1/|L| there.
@@ -449,7 +534,9 @@ SHORT = dict(duration=1.5, kick_time=0.5, kick_rate=1.0)
 
 
 def loop_recording(frame, source="loop") -> Recording:
-    return Recording.from_arrays(source, kind="loop", **{c: frame[c].to_numpy() for c in frame.columns})
+    return Recording.from_arrays(
+        source, kind="loop", **{c: frame[c].to_numpy() for c in frame.columns}
+    )
 
 
 def test_loop_experiment_is_a_valid_loop_recording():
@@ -463,7 +550,9 @@ def test_loop_experiment_is_a_valid_loop_recording():
     np.testing.assert_array_equal(recording["r"], 0.0)
     # Seeded: the same seed gives the same recording, another seed other noise.
     assert frame.equals(simulate_loop_experiment(REFERENCE_TRUTH, experiment, seed=3))
-    assert not frame["theta"].equals(simulate_loop_experiment(REFERENCE_TRUTH, experiment, seed=4)["theta"])
+    assert not frame["theta"].equals(
+        simulate_loop_experiment(REFERENCE_TRUTH, experiment, seed=4)["theta"]
+    )
 
 
 def test_loop_experiment_command_stays_within_the_servo_range():
@@ -525,13 +614,19 @@ def test_loop_experiment_fractional_dead_time_is_not_rounded():
     # deviates like t (1 - x/2 + ...) with x = omega t (omega = 15.4 rad/s for a positive move), and the
     # IMU angle, a Ts rate + (1 - a) theta, by the same ratio to O(x^2, 1 - a):
     # (1/2 - x/4)/(1 - x) = 0.546 at x = omega Ts.
-    free = simulate_loop_experiment(QUIET, LoopExperiment("free", PID(kp=0.0), "backward_diff", **SHORT))
+    free = simulate_loop_experiment(
+        QUIET, LoopExperiment("free", PID(kp=0.0), "backward_diff", **SHORT)
+    )
     deviation = {}
     for delay in (0.05, 0.055):
         experiment = LoopExperiment("tap", PID(kp=KP), "backward_diff", delay=delay, **SHORT)
-        deviation[delay] = (simulate_loop_experiment(QUIET, experiment)["theta"] - free["theta"]).to_numpy()
+        deviation[delay] = (
+            simulate_loop_experiment(QUIET, experiment)["theta"] - free["theta"]
+        ).to_numpy()
     x = 15.4 * TS
-    assert deviation[0.055][56] / deviation[0.05][56] == pytest.approx((0.5 - x / 4) / (1 - x), abs=0.02)
+    assert deviation[0.055][56] / deviation[0.05][56] == pytest.approx(
+        (0.5 - x / 4) / (1 - x), abs=0.02
+    )
 
 
 def test_noiseless_truth_gives_noiseless_loop_recordings():
@@ -552,7 +647,9 @@ def test_crossings_table_lists_every_crossing_below_the_limit():
     delayed = table[table.delay != "no delay"]
     direct = loop_crossings(loop, 0.065, frequencies=np.logspace(-2, np.log10(150.0), 200001))
     assert (delayed.crossing == "phase crossover").sum() == len(direct.phase_crossovers)
-    assert (table.crossing == "gain crossover").sum() == 4  # two crossovers, with and without delay
+    assert (
+        table.crossing == "gain crossover"
+    ).sum() == 4  # two crossovers, with and without delay
     assert table["frequency (rad/s)"].max() <= 150.0
 
 
@@ -562,24 +659,41 @@ def test_stability_table_skips_zoh_for_an_unfiltered_derivative():
     from pendulab.simulation import stability_table
 
     plant = ct.ss(lab_report_transfer_function())
-    table = stability_table(PID(kp=-0.4, kd=-0.01), {"report": plant}, 0.01, 6,
-                            methods=("backward_diff", "tustin", "zoh"))
+    table = stability_table(
+        PID(kp=-0.4, kd=-0.01),
+        {"report": plant},
+        0.01,
+        6,
+        methods=("backward_diff", "tustin", "zoh"),
+    )
     assert list(table.discretization) == ["backward_diff", "tustin"]
     assert list(table["6 samples of dead time"]) == ["stable", "unstable"]
 
 
 def test_simulate_tap_recovers_a_known_strength():
-    from pendulab.controllers import PID
-    from pendulab.simulation import simulate_tap
-    from pendulab.published import get
     from pendulab.plants import full_plant_ss
+
+    from pendulab.controllers import PID
+    from pendulab.published import get
+    from pendulab.simulation import simulate_tap
 
     K = get("plant.numerator").value / get("servo.gain").value
     p = get("servo.pole").value
-    plant = full_plant_ss(K, get("servo.gain").value, -2 * p, p**2, get("pendulum.a1").value, get("pendulum.a0").value)
+    plant = full_plant_ss(
+        K,
+        get("servo.gain").value,
+        -2 * p,
+        p**2,
+        get("pendulum.a1").value,
+        get("pendulum.a0").value,
+    )
     controller = PID(kp=-0.4).implementation(0.01, "backward_diff")
     _, unit = simulate_tap(plant, controller, 4.0, 1.0, dead_time_samples=6)
     assert np.all(unit.outputs[0][:100] == 0.0)  # nothing before the tap
-    assert unit.states[1, 100] == pytest.approx(1.0)  # the tap is a unit jump of the angular velocity
-    strength, _ = simulate_tap(plant, controller, 4.0, 1.0, measured=0.37 * unit.outputs[0], dead_time_samples=6)
+    assert unit.states[1, 100] == pytest.approx(
+        1.0
+    )  # the tap is a unit jump of the angular velocity
+    strength, _ = simulate_tap(
+        plant, controller, 4.0, 1.0, measured=0.37 * unit.outputs[0], dead_time_samples=6
+    )
     assert strength == pytest.approx(0.37, rel=1e-12)

@@ -58,7 +58,9 @@ def test_sweep_su_peak_negative_gain_and_stability():
     # kp = -0.5: |S_u| = 0.5 |jw + 1| / |jw + 0.5| decreases with w: the peak is at the bottom of the grid.
     w = np.logspace(-1, 3, 400)
     sweep = actuator_limit_sweep(FIRST_ORDER, [-0.5, -2.0], frequencies=w)
-    assert sweep["su_peak"].iloc[0] == pytest.approx(0.5 * np.sqrt((0.01 + 1) / (0.01 + 0.25)), rel=1e-12)
+    assert sweep["su_peak"].iloc[0] == pytest.approx(
+        0.5 * np.sqrt((0.01 + 1) / (0.01 + 0.25)), rel=1e-12
+    )
     # Closed-loop pole s = -1 - kp: stable for kp > -1.
     assert list(sweep["stable"]) == [True, False]
 
@@ -83,11 +85,15 @@ def test_sweep_frequency_response_includes_the_exact_delay():
     delay, kp = 0.1, 5.0
     for w0 in (1.0, 8.0, 14.0):
         expected = kp / abs(1 + kp * np.exp(-1j * w0 * delay) / (1 + 1j * w0))
-        got = actuator_limit_sweep(FIRST_ORDER, [kp], delay=delay, frequencies=[w0])["su_peak"].iloc[0]
+        got = actuator_limit_sweep(FIRST_ORDER, [kp], delay=delay, frequencies=[w0])[
+            "su_peak"
+        ].iloc[0]
         assert got == pytest.approx(expected, rel=1e-12)
     # The delay matters: e^{+jw tau} (the wrong sign) gives a different magnitude at 14 rad/s.
     wrong = kp / abs(1 + kp * np.exp(1j * 14.0 * delay) / (1 + 14j))
-    got = actuator_limit_sweep(FIRST_ORDER, [kp], delay=delay, frequencies=[14.0])["su_peak"].iloc[0]
+    got = actuator_limit_sweep(FIRST_ORDER, [kp], delay=delay, frequencies=[14.0])["su_peak"].iloc[
+        0
+    ]
     assert abs(got - wrong) > 0.1 * wrong
 
 
@@ -95,8 +101,9 @@ def test_sweep_su_peak_grows_near_the_stability_limit():
     delay = 0.1
     critical, w180 = _critical_gain(delay)
     w = np.logspace(-1, 3, 4000)
-    peaks = actuator_limit_sweep(FIRST_ORDER, [0.5 * critical, 0.9 * critical, 0.99 * critical], delay=delay,
-                                 frequencies=w)["su_peak"]
+    peaks = actuator_limit_sweep(
+        FIRST_ORDER, [0.5 * critical, 0.9 * critical, 0.99 * critical], delay=delay, frequencies=w
+    )["su_peak"]
     assert np.all(np.diff(peaks) > 0)
     # Near the critical gain |1 + L| -> 0 at w180: |S_u| ~ kp / (1 - kp / critical).
     assert peaks.iloc[-1] > 20 * critical
@@ -137,8 +144,11 @@ def test_unfiltered_pd_loop_after_a_tap_equals_the_exact_pd_loop():
     np.testing.assert_allclose(response.outputs[0], theta, atol=2e-3 * peak)
     # The command, after the derivative filter's first few time constants.
     later = T > 0.05
-    np.testing.assert_allclose(response.outputs[1][later], -(kp * theta + kd * rate)[later],
-                               atol=5e-3 * np.abs(kp * theta + kd * rate).max())
+    np.testing.assert_allclose(
+        response.outputs[1][later],
+        -(kp * theta + kd * rate)[later],
+        atol=5e-3 * np.abs(kp * theta + kd * rate).max(),
+    )
 
 
 def test_unfiltered_pd_loop_from_an_initial_angle_equals_the_exact_pd_loop():
@@ -172,7 +182,9 @@ def test_delayed_proportional_loop_matches_the_delay_differential_equation():
     exact = _delayed_first_order_loop(kp, delay, 1.0, T)
     errors = {}
     for order in (2, 6):
-        response = continuous_loop_initial_response(plant, PID(kp=kp), T, [1.0], delay=delay, pade_order=order)
+        response = continuous_loop_initial_response(
+            plant, PID(kp=kp), T, [1.0], delay=delay, pade_order=order
+        )
         errors[order] = np.abs(response.outputs[0] - exact).max()
     # A Padé approximant of the delay, fed the jump of theta at t = 0: errors of order 1/order.
     assert errors[6] < 0.02
@@ -184,7 +196,9 @@ def test_delayed_proportional_loop_matches_the_delay_differential_equation():
 def test_delayed_loop_command_is_the_delayed_angle():
     plant = ct.ss(-1.0, 1.0, 1.0, 0.0)
     T = np.linspace(0.0, 2.0, 2001)
-    response = continuous_loop_initial_response(plant, PID(kp=2.0), T, [1.0], delay=0.2, pade_order=6)
+    response = continuous_loop_initial_response(
+        plant, PID(kp=2.0), T, [1.0], delay=0.2, pade_order=6
+    )
     u = response.outputs[1]
     # Long after the delay, u = -kp theta(t - delay) to Padé accuracy.
     theta = response.outputs[0]

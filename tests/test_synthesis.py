@@ -4,10 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
-import pendulab
 from conftest import NOISE_SD, pendulum_truth, servo_truth
-from pendulab.cli import main
 from pendulab.synthesis import (
     REFERENCE_EXPERIMENTS,
     REFERENCE_LOOP_EXPERIMENTS,
@@ -19,6 +16,9 @@ from pendulab.synthesis import (
     simulate_experiment,
     write_reference_data,
 )
+
+import pendulab
+from pendulab.cli import main
 
 
 def peaks(t, x):
@@ -59,7 +59,9 @@ def test_same_seed_same_recording_different_seed_different_noise():
     # (1000 samples: the sample s.d. is within ~2.2 % of it, so 10 % is safe).
     assert np.std(difference) == pytest.approx(np.sqrt(2) * NOISE_SD, rel=0.10)
     # The seed defaults to the truth's.
-    assert simulate_experiment(truth, experiment).equals(simulate_experiment(truth, experiment, seed=truth.seed))
+    assert simulate_experiment(truth, experiment).equals(
+        simulate_experiment(truth, experiment, seed=truth.seed)
+    )
 
 
 def test_reference_recordings_have_their_own_seeds():
@@ -86,8 +88,9 @@ def test_noiseless_linear_free_response_frequency_and_decay():
     periods = np.diff(times[:8])
     np.testing.assert_allclose(periods, 2 * np.pi / wd, rtol=2e-4)
     # Peaks one period apart shrink by exp(-2 pi zeta / sqrt(1 - zeta^2)).
-    np.testing.assert_allclose(values[1:8] / values[:7], np.exp(-2 * np.pi * zeta / np.sqrt(1 - zeta**2)),
-                               rtol=1e-3)
+    np.testing.assert_allclose(
+        values[1:8] / values[:7], np.exp(-2 * np.pi * zeta / np.sqrt(1 - zeta**2)), rtol=1e-3
+    )
     # Analytic linear free response from theta(0) = angle, theta_dot(0) = 0.
     sigma = zeta * wn
     expected = angle * np.exp(-sigma * t) * (np.cos(wd * t) + sigma / wd * np.sin(wd * t))
@@ -96,7 +99,9 @@ def test_noiseless_linear_free_response_frequency_and_decay():
 
 def test_reference_pendulum_decays_with_amplitude_dependent_damping():
     truth = TruthModel(imu=ImuTruth(white_noise=0.0, complementary_filter=False))
-    frame = simulate_experiment(truth, Experiment("free", "pendulum", 30.0, initial_angle=np.deg2rad(20.0)))
+    frame = simulate_experiment(
+        truth, Experiment("free", "pendulum", 30.0, initial_angle=np.deg2rad(20.0))
+    )
     times, values = peaks(frame["t"].to_numpy(), frame["theta"].to_numpy())
     assert np.all(np.diff(values) < 0)  # it decays
     assert values[-1] < 0.1 * values[0]
@@ -107,7 +112,9 @@ def test_reference_pendulum_decays_with_amplitude_dependent_damping():
     # Damping per cycle follows the documented equivalent ratio zeta + 4 c A / (3 pi).
     measured = np.log(values[:-1] / values[1:]) / (2 * np.pi)
     amplitude = np.sqrt(values[:-1] * values[1:])
-    expected = truth.pendulum.damping_ratio + 4 * truth.pendulum.quadratic_drag * amplitude / (3 * np.pi)
+    expected = truth.pendulum.damping_ratio + 4 * truth.pendulum.quadratic_drag * amplitude / (
+        3 * np.pi
+    )
     np.testing.assert_allclose(measured, expected, rtol=0.05)
     assert measured[0] > 1.5 * measured[-1]
 

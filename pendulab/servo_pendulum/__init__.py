@@ -1,0 +1,51 @@
+"""The servo-pendulum of the lab report: its models, its truth model, its experiments and its identification.
+
+* :mod:`~pendulab.servo_pendulum.models`: the linear models and the rig's limits;
+* :mod:`~pendulab.servo_pendulum.derivation`: the sympy linearization of §2.2;
+* :mod:`~pendulab.servo_pendulum.truth`: the nonlinear truth behind ``data/``;
+* :mod:`~pendulab.servo_pendulum.experiments`: the recordings synthesized on it;
+* :mod:`~pendulab.servo_pendulum.identification`: pendulum, servo, the gain
+  ``K``, and the whole chain on a folder of recordings.
+"""
+
+from . import derivation, experiments, identification, models, truth
+from .identification import (
+    PendulumIdentification,
+    PlantIdentification,
+    RigIdentification,
+    ServoIdentification,
+    identify_pendulum,
+    identify_plant,
+    identify_rig,
+    identify_servo,
+)
+from .models import (
+    COMMAND_LIMIT,
+    critically_damped_servo_tf,
+    full_plant_ss,
+    full_plant_tf,
+    pendulum_tf,
+    servo_tf,
+)
+
+__all__ = [
+    "derivation",
+    "experiments",
+    "identification",
+    "models",
+    "truth",
+    "COMMAND_LIMIT",
+    "pendulum_tf",
+    "servo_tf",
+    "critically_damped_servo_tf",
+    "full_plant_tf",
+    "full_plant_ss",
+    "PendulumIdentification",
+    "ServoIdentification",
+    "PlantIdentification",
+    "RigIdentification",
+    "identify_pendulum",
+    "identify_servo",
+    "identify_plant",
+    "identify_rig",
+]

@@ -1,0 +1,236 @@
+"""Features of sampled signals: extrema, rest value, envelope, settling and level crossings.
+
+These work on plain arrays (time in s, signals in their own units) and know
+nothing about recordings or plants, so that every layer above can use them.
+Peak finding is :func:`scipy.signal.find_peaks`; smoothing is
+:func:`scipy.ndimage.median_filter`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.ndimage import median_filter
+from scipy.signal import find_peaks
+
+__all__ = [
+    "crossing_indices",
+    "count_oscillations",
+    "extrema",
+    "rest_value",
+    "peak_envelope",
+    "settling_time",
+    "level_crossings",
+]
+
+
+def crossing_indices(signal: np.ndarray, hysteresis: float = 0.1) -> np.ndarray:
+    """Indices where a signal changes sign about its final value, ignoring noise.
+
+    The final value is the median of the last tenth. A sample counts only if
+    it lies outside a band of ``hysteresis`` times the largest excursion, so
+    sensor noise near the rest value does not count as crossings.
+
+    Parameters
+    ----------
+    signal : array_like
+        The samples (any unit).
+    hysteresis : float
+        Half-width of the dead band, relative to the largest excursion.
+
+    Returns
+    -------
+    numpy.ndarray
+        Index of the first sample past each crossing.
+    """
+    x = np.asarray(signal, dtype=float)
+    tail = x[-max(1, len(x) // 10) :]
+    x = x - float(np.median(tail))
+    band = hysteresis * float(np.max(np.abs(x)))
+    if band == 0.0:
+        return np.zeros(0, dtype=int)
+    outside = np.flatnonzero(np.abs(x) > band)
+    signs = np.sign(x[outside])
+    changes = np.flatnonzero(signs[1:] != signs[:-1]) + 1
+    return outside[changes]
+
+
+def count_oscillations(signal: np.ndarray) -> int:
+    """Number of crossings of the final value, with hysteresis (see :func:`crossing_indices`).
+
+    Parameters
+    ----------
+    signal : array_like
+        The samples.
+
+    Returns
+    -------
+    int
+        Half periods seen.
+    """
+    return len(crossing_indices(signal))
+
+
+def extrema(t: np.ndarray, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Times and signed values of the extrema of an oscillation about zero, one per half period.
+
+    The peaks of ``|x|`` are found by :func:`scipy.signal.find_peaks` with a
+    minimum distance of three quarters of the half period (the median interval
+    between zero crossings), so that noise on a lobe cannot give it two peaks
+    while consecutive lobes both keep theirs. The first and last lobes, cut by
+    the ends of the record, are dropped.
+
+    Parameters
+    ----------
+    t : array_like
+        Sample times (s).
+    x : array_like
+        Signal oscillating about zero.
+
+    Returns
+    -------
+    times : numpy.ndarray
+        Times of the extrema (s).
+    values : numpy.ndarray
+        ``x`` at those times, with its sign.
+    """
+    t = np.asarray(t, dtype=float)
+    x = np.asarray(x, dtype=float)
+    zero_crossings = np.flatnonzero(np.signbit(x[1:]) != np.signbit(x[:-1])) + 1
+    if len(zero_crossings) < 2:
+        return np.zeros(0), np.zeros(0)
+    half_period = float(np.median(np.diff(zero_crossings)))
+    peaks, _ = find_peaks(np.abs(x), distance=max(1, int(0.75 * half_period)))
+    # Keep the peaks of complete lobes: between the first and last zero crossings.
+    inside = (peaks > zero_crossings[0]) & (peaks < zero_crossings[-1])
+    peaks = peaks[inside]
+    return t[peaks], x[peaks]
+
+
+def rest_value(t: np.ndarray, theta: np.ndarray) -> float:
+    """The value a damped oscillation settles to, from its extrema.
+
+    The extrema of ``c + e^{-sigma t}(A cos wd t + B sin wd t)`` form a
+    geometric sequence about ``c``, so three consecutive ones ``P0, P1, P2``
+    give it exactly: ``c = (P0 P2 - P1^2) / (P0 + P2 - 2 P1)``. The median
+    over the record is returned. A first guess, the median of the last tenth,
+    only serves to find the extrema.
+
+    Parameters
+    ----------
+    t : array_like
+        Sample times (s).
+    theta : array_like
+        A free response (rad).
+
+    Returns
+    -------
+    float
+        The rest value (rad).
+    """
+    t = np.asarray(t, dtype=float)
+    x = np.asarray(theta, dtype=float)
+    guess = float(np.median(x[-max(1, len(x) // 10) :]))
+    _, values = extrema(t, x - guess)
+    if len(values) < 3:
+        return guess
+    p0, p1, p2 = values[:-2], values[1:-1], values[2:]
+    return guess + float(np.median((p0 * p2 - p1**2) / (p0 + p2 - 2 * p1)))
+
+
+def peak_envelope(t: np.ndarray, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Times and magnitudes of the extrema of ``|theta - rest|``, one per half period.
+
+    Parameters
+    ----------
+    t : array_like
+        Sample times (s).
+    theta : array_like
+        A free response (rad).
+
+    Returns
+    -------
+    times : numpy.ndarray
+        Times of the extrema (s).
+    magnitudes : numpy.ndarray
+        ``|theta - rest|`` there (rad), with the rest value of :func:`rest_value`.
+    """
+    t = np.asarray(t, dtype=float)
+    x = np.asarray(theta, dtype=float)
+    times, values = extrema(t, x - rest_value(t, x))
+    return times, np.abs(values)
+
+
+def settling_time(
+    t: np.ndarray,
+    response: np.ndarray,
+    start_time: float,
+    band: float = 0.02,
+    smoothing: int = 5,
+) -> float:
+    """Time from ``start_time`` until a response last leaves ``final +/- band |final|``.
+
+    The final value is the mean of the last 20 % of the samples after the
+    start. The response is first smoothed by a running median of ``smoothing``
+    samples, so that single noisy or quantized samples do not count as leaving
+    the band.
+
+    Parameters
+    ----------
+    t : array_like
+        Sample times (s).
+    response : array_like
+        The response, with its initial rest value removed.
+    start_time : float
+        When the input stepped (s).
+    band : float
+        Relative half-width of the settling band.
+    smoothing : int
+        Length of the running median (samples); 1 for none.
+
+    Returns
+    -------
+    float
+        Settling time (s), measured from ``start_time``.
+    """
+    t = np.asarray(t, dtype=float)
+    after = t >= start_time
+    y = median_filter(np.asarray(response, dtype=float), size=smoothing, mode="nearest")[after]
+    tt = t[after]
+    if len(tt) == 0:
+        raise ValueError(f"no samples after the start time {start_time:g} s")
+    final = float(np.mean(y[-max(3, len(y) // 5) :]))
+    outside = np.flatnonzero(np.abs(y - final) > band * abs(final))
+    if len(outside) == 0:
+        return float(tt[0] - start_time)
+    last = outside[-1]
+    return float(tt[min(last + 1, len(tt) - 1)] - start_time)
+
+
+def level_crossings(
+    x: np.ndarray, values: np.ndarray, level: float, log_x: bool = True
+) -> np.ndarray:
+    """Abscissas where ``values`` crosses ``level``, by linear interpolation.
+
+    Parameters
+    ----------
+    x : array_like
+        Increasing abscissas, e.g. frequencies (rad/s).
+    values : array_like
+        The curve at ``x``.
+    level : float
+        The level to cross.
+    log_x : bool
+        Interpolate in ``log(x)`` (right for frequency axes).
+
+    Returns
+    -------
+    numpy.ndarray
+        One abscissa per crossing, in increasing order.
+    """
+    w = np.asarray(x, dtype=float)
+    v = np.asarray(values, dtype=float) - level
+    i = np.flatnonzero(np.sign(v[1:]) != np.sign(v[:-1]))
+    axis = np.log(w) if log_x else w
+    fraction = v[i] / (v[i] - v[i + 1])
+    crossing = axis[i] + fraction * (axis[i + 1] - axis[i])
+    return np.exp(crossing) if log_x else crossing

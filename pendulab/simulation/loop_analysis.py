@@ -1,0 +1,248 @@
+"""Linear analysis of a loop: the exact sampled closed loop, its stability, and every crossing of its Bode plot.
+
+:func:`discrete_loop` is the linear model of
+:func:`pendulab.simulation.sampled_loop.simulate_sampled_loop`;
+:func:`loop_crossings` finds *all* gain and phase crossovers of a loop gain
+with a dead time, where :func:`control.stability_margins` reports only the
+smallest margins and cannot include the delay.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import control as ct
+import numpy as np
+import pandas as pd
+from scipy.optimize import brentq
+
+from ..delay import frequency_response, pade
+from ..signals import level_crossings
+
+__all__ = [
+    "MARGINAL_TOLERANCE",
+    "DEFAULT_FREQUENCIES",
+    "discrete_loop",
+    "discrete_loop_poles",
+    "loop_stability",
+    "loop_is_stable",
+    "LoopCrossings",
+    "loop_crossings",
+    "actuator_limit_sweep",
+]
+
+#: Poles within this distance of the unit circle count as on it (marginal).
+MARGINAL_TOLERANCE = 1e-6
+
+#: Default frequency grid of :func:`loop_crossings` (rad/s): it brackets the
+#: crossings, which are then solved for exactly.
+DEFAULT_FREQUENCIES = np.logspace(-2, 3, 20001)
+
+
+def _discrete_parts(plant: ct.LTI, controller: ct.TransferFunction, dead_time_samples: int):
+    Ts = controller.dt
+    if Ts is None or Ts is True or Ts == 0:
+        raise ValueError(
+            "the controller must be a discrete-time transfer function with a sample time"
+        )
+    plant_d = ct.sample_system(ct.ss(plant), Ts, method="zoh")
+    delay = (
+        ct.ss(ct.tf([1.0], [1.0] + [0.0] * dead_time_samples, Ts)) if dead_time_samples else None
+    )
+    return plant_d, delay
+
+
+def discrete_loop(
+    plant: ct.LTI, controller: ct.TransferFunction, dead_time_samples: int = 0
+) -> ct.StateSpace:
+    """Discrete closed loop ``T(z) = L / (1 + L)`` with ``L = G_zoh(z) z^-n C(z)``, as a state space.
+
+    ``G_zoh`` is the exact ZOH discretization of the plant at the
+    controller's sample time; ``z^-n`` is the whole-sample dead time. This is
+    the linear model of :func:`simulate_sampled_loop` (no saturation, no
+    noise). It is built from state-space pieces, which stay accurate where
+    the polynomials of a 4th-order plant sampled at 100 Hz would not.
+    """
+    plant_d, delay = _discrete_parts(plant, controller, dead_time_samples)
+    loop = plant_d * (delay * ct.ss(controller) if delay is not None else ct.ss(controller))
+    return ct.feedback(loop, 1)
+
+
+def discrete_loop_poles(
+    plant: ct.LTI, controller: ct.TransferFunction, dead_time_samples: int = 0
+) -> np.ndarray:
+    """Every pole of the sampled closed loop, including cancelled ones, largest magnitude first.
+
+    These are the eigenvalues of the closed loop's state matrix, so a
+    controller pole cancelled by a plant zero (the PI integrator against the
+    plant's zeros at ``z = 1``) still shows: it is a mode of the command ``u``.
+    """
+    poles = np.linalg.eigvals(np.asarray(discrete_loop(plant, controller, dead_time_samples).A))
+    return poles[np.argsort(-np.abs(poles))]
+
+
+def loop_stability(
+    plant: ct.LTI, controller: ct.TransferFunction, dead_time_samples: int = 0
+) -> str:
+    """``"stable"``, ``"marginally stable"`` or ``"unstable"``, from :func:`discrete_loop_poles`.
+
+    Marginal means the largest pole magnitude is 1 within
+    :data:`MARGINAL_TOLERANCE`: a mode that neither grows nor decays, such as
+    the PI integrator that the plant's zeros at the origin hide from ``theta``.
+    """
+    largest = float(np.max(np.abs(discrete_loop_poles(plant, controller, dead_time_samples))))
+    if largest < 1.0 - MARGINAL_TOLERANCE:
+        return "stable"
+    if largest <= 1.0 + MARGINAL_TOLERANCE:
+        return "marginally stable"
+    return "unstable"
+
+
+def loop_is_stable(
+    plant: ct.LTI, controller: ct.TransferFunction, dead_time_samples: int = 0
+) -> bool:
+    """True if every closed-loop pole lies strictly inside the unit circle (see :func:`loop_stability`)."""
+    return loop_stability(plant, controller, dead_time_samples) == "stable"
+
+
+@dataclass(frozen=True)
+class LoopCrossings:
+    """Every crossing of a loop gain's Bode plot, with the margin at each.
+
+    Attributes
+    ----------
+    gain_crossovers : numpy.ndarray
+        Frequencies where ``|L| = 1`` (rad/s).
+    phase_margins : numpy.ndarray
+        ``180 + angle(L)`` at each gain crossover, wrapped to (-180, 180] (deg).
+    phase_crossovers : numpy.ndarray
+        Frequencies where ``angle(L) = -180 (mod 360)`` (rad/s).
+    gain_margins : numpy.ndarray
+        ``1 / |L|`` at each phase crossover (absolute, not dB).
+    """
+
+    gain_crossovers: np.ndarray
+    phase_margins: np.ndarray
+    phase_crossovers: np.ndarray
+    gain_margins: np.ndarray
+
+    def to_dict(self) -> dict:
+        """Plain numbers for JSON output."""
+        return {
+            "gain_crossovers": [float(w) for w in self.gain_crossovers],
+            "phase_margins_deg": [float(m) for m in self.phase_margins],
+            "phase_crossovers": [float(w) for w in self.phase_crossovers],
+            "gain_margins": [float(m) for m in self.gain_margins],
+        }
+
+
+def _refine(function, brackets: np.ndarray, grid: np.ndarray) -> np.ndarray:
+    """Solve ``function(w) = 0`` exactly in the grid interval around each interpolated root."""
+    roots = []
+    for guess in brackets:
+        i = int(np.clip(np.searchsorted(grid, guess), 1, len(grid) - 1))
+        low, high = grid[i - 1], grid[i]
+        f_low, f_high = function(low), function(high)
+        if f_low == 0.0:
+            roots.append(low)
+        elif np.sign(f_low) != np.sign(f_high):
+            roots.append(brentq(function, low, high, xtol=1e-12 * high, rtol=1e-14))
+        else:  # not a sign change of the exact function (a wrap of the phase): keep the estimate
+            roots.append(guess)
+    return np.asarray(roots, dtype=float)
+
+
+def loop_crossings(
+    loop: ct.LTI, delay: float = 0.0, frequencies: np.ndarray | None = None
+) -> LoopCrossings:
+    """All gain and phase crossings of ``L(jw) e^{-jw delay}``.
+
+    The crossings are bracketed on a frequency grid, then solved for by
+    :func:`scipy.optimize.brentq` on the exact response
+    (:func:`pendulab.delay.frequency_response`), so their accuracy does not
+    depend on the grid's density; the grid only has to be fine enough not to
+    step over a pair of crossings.
+
+    Parameters
+    ----------
+    loop : control.LTI
+        The loop gain ``L(s)`` without the dead time.
+    delay : float
+        Dead time (s).
+    frequencies : array_like, optional
+        Increasing grid (rad/s); default :data:`DEFAULT_FREQUENCIES`,
+        0.01 to 1000 rad/s.
+
+    Returns
+    -------
+    LoopCrossings
+    """
+    w = DEFAULT_FREQUENCIES if frequencies is None else np.asarray(frequencies, dtype=float)
+
+    def response(f):
+        return frequency_response(loop, np.atleast_1d(f), delay)
+
+    values = response(w)
+    magnitude = np.abs(values)
+    phase = np.unwrap(np.angle(frequency_response(loop, w))) - w * delay
+    gain_crossovers = _refine(
+        lambda f: float(np.log(np.abs(response(f))[0])),
+        level_crossings(w, np.log(magnitude), 0.0),
+        w,
+    )
+    # Phase crossings of -180 deg, modulo 360: the angle of -L passes through zero.
+    turns = (phase + np.pi) / (2 * np.pi)
+    levels = range(int(np.floor(turns.min())), int(np.ceil(turns.max())) + 1) if len(w) else []
+    guesses = np.sort(np.concatenate([level_crossings(w, turns, k) for k in levels] or [[]]))
+    phase_crossovers = _refine(lambda f: float(np.angle(-response(f))[0]), guesses, w)
+    pm = np.rad2deg(np.angle(-response(gain_crossovers))) if len(gain_crossovers) else np.zeros(0)
+    gm = 1.0 / np.abs(response(phase_crossovers)) if len(phase_crossovers) else np.zeros(0)
+    return LoopCrossings(gain_crossovers, pm, phase_crossovers, gm)
+
+
+def actuator_limit_sweep(
+    plant: ct.LTI,
+    gains,
+    delay: float = 0.0,
+    pade_order: int = 6,
+    frequencies: np.ndarray | None = None,
+):
+    """Proportional gains against closed-loop bandwidth and the peak of ``|S_u| = |C / (1 + C G)|``.
+
+    For each ``kp``: whether the continuous loop ``kp G e^{-s delay}`` is
+    stable (delay by Padé of ``pade_order``), the upper -3 dB frequency of
+    ``|T| = |C G / (1 + C G)|`` (rad/s) and the peak of ``|S_u|`` over
+    frequency. A reference of amplitude ``r`` asks for a command up to
+    ``r * max|S_u|``, which must stay within the servo's +/- pi/3.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``kp``, ``stable``, ``bandwidth`` (rad/s: NaN if ``|T|`` never
+        reaches -3 dB, infinite if it is still above at the top of the
+        frequency grid) and ``su_peak`` (over the grid).
+    """
+    w = np.logspace(-1, 3, 4000) if frequencies is None else np.asarray(frequencies, float)
+    G = frequency_response(plant, w, delay)
+    delayed = ct.tf(plant) * (pade(delay, pade_order) if delay > 0 else 1)
+    rows = []
+    for kp in gains:
+        loop = kp * G
+        T = np.abs(loop / (1 + loop))
+        su = np.abs(kp / (1 + loop))
+        level = 1 / np.sqrt(2)
+        if T[-1] >= level:
+            bandwidth = float("inf")  # still above -3 dB at the top of the grid
+        else:
+            falling = level_crossings(w, T, level)
+            bandwidth = float(falling[-1]) if len(falling) else float("nan")
+        poles = ct.feedback(kp * delayed, 1).poles()
+        rows.append(
+            {
+                "kp": kp,
+                "stable": bool(np.all(poles.real < 0)),
+                "bandwidth": bandwidth,
+                "su_peak": float(su.max()),
+            }
+        )
+    return pd.DataFrame(rows)

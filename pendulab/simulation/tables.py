@@ -1,0 +1,90 @@
+"""Tables of loop analyses for the chapters: every crossing with its margin, and stability per discretization."""
+
+from __future__ import annotations
+
+import control as ct
+import numpy as np
+import pandas as pd
+
+from ..controllers import PID
+from .loop_analysis import discrete_loop_poles, loop_crossings, loop_stability
+
+__all__ = ["crossings_table", "stability_table"]
+
+
+def crossings_table(loop: ct.LTI, label: str, delay: float, max_frequency: float = 150.0):
+    """Every crossing of a loop's Bode plot up to ``max_frequency`` (rad/s), without and with ``delay`` (s).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per crossing: loop, delay, kind of crossing, frequency
+        (rad/s) and the margin there (phase margin in degrees or gain margin).
+    """
+    w = np.logspace(-2, np.log10(max_frequency), 20001)
+    rows = []
+    for name, d in (("no delay", 0.0), (f"delay {delay:g} s", delay)):
+        c = loop_crossings(loop, d, frequencies=w)
+        for wc, pm in zip(c.gain_crossovers, c.phase_margins, strict=False):
+            rows.append(
+                {
+                    "loop": label,
+                    "delay": name,
+                    "crossing": "gain crossover",
+                    "frequency (rad/s)": round(float(wc), 3),
+                    "margin": f"phase margin {pm:.1f}°",
+                }
+            )
+        for wp, gm in zip(c.phase_crossovers, c.gain_margins, strict=False):
+            rows.append(
+                {
+                    "loop": label,
+                    "delay": name,
+                    "crossing": "phase crossover",
+                    "frequency (rad/s)": round(float(wp), 3),
+                    "margin": f"gain margin {gm:.2f} ({20 * np.log10(gm):.1f} dB)",
+                }
+            )
+    return pd.DataFrame(rows)
+
+
+def stability_table(
+    pid: PID,
+    plants: dict,
+    sample_time: float,
+    dead_time_samples: int,
+    methods=("backward_diff", "tustin"),
+):
+    """Stability of the sampled loop for each discretization and plant, without and with the dead time.
+
+    Parameters
+    ----------
+    pid : PID
+    plants : dict
+        ``name -> continuous plant``.
+    sample_time : float
+        Ts (s).
+    dead_time_samples : int
+    methods : iterable of str
+        Discretizations to check (ZOH is skipped for an unfiltered derivative).
+    """
+    rows = []
+    for method in methods:
+        if method == "zoh" and not pid.is_proper:
+            continue
+        Cz = pid.discretize(sample_time, method)
+        for name, plant in plants.items():
+            poles = discrete_loop_poles(plant, Cz, dead_time_samples)
+            rows.append(
+                {
+                    "controller": pid.name,
+                    "discretization": method,
+                    "plant": name,
+                    "no dead time": loop_stability(plant, Cz, 0),
+                    f"{dead_time_samples} samples of dead time": loop_stability(
+                        plant, Cz, dead_time_samples
+                    ),
+                    "largest |z|": round(float(np.abs(poles[0])), 6),
+                }
+            )
+    return pd.DataFrame(rows)
