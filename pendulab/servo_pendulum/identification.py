@@ -121,6 +121,12 @@ class PendulumIdentification:
         return natural_frequency_and_damping(self.ar_continuous_poles)
 
     @property
+    def ar_denominator(self) -> tuple[float, float]:
+        """``(a1, a0)`` of ``s^2 + a1 s + a0`` from the AR(2) poles, as the report writes its model."""
+        p = self.ar_continuous_poles
+        return float(-np.sum(p).real), float(np.prod(p).real)
+
+    @property
     def model(self) -> ct.TransferFunction:
         """``1 / (s^2 + a1 s + a0)`` from the damped-sinusoid fit."""
         return pendulum_tf(self.natural_frequency, self.damping_ratio)
