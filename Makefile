@@ -1,6 +1,6 @@
 # pendulab: the two commands of the README, and a third that refreshes notebook outputs.
 #   make book      build the HTML book into _build/html (every notebook executed)
-#   make test      unit tests + nbval on every notebook
+#   make test      ruff (lint and format), unit tests, nbval on every notebook
 #   make refresh   re-execute the notebooks and store their outputs
 
 PYTHON ?= $(shell command -v python3.11 || command -v python3)
@@ -10,7 +10,7 @@ STAMP  := $(VENV)/.installed
 NOTEBOOKS := $(sort $(wildcard book/*.ipynb))
 MATHJAX := node_modules/mathjax/es5/tex-svg.js
 
-.PHONY: book test refresh venv clean data
+.PHONY: book test lint refresh venv clean data
 
 venv: $(STAMP)
 
@@ -29,8 +29,14 @@ export OPENBLAS_NUM_THREADS = 1
 export OMP_NUM_THREADS = 1
 
 test: $(STAMP)
+	$(BIN)/ruff check pendulab tests
+	$(BIN)/ruff format --check pendulab tests
 	$(BIN)/python -m pytest -n 2 --dist loadfile \
 		--nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg
+
+lint: $(STAMP)
+	$(BIN)/ruff check pendulab tests
+	$(BIN)/ruff format --check pendulab tests
 
 book: $(STAMP) $(MATHJAX)
 	rm -rf _build/html _build/.assets

@@ -4,11 +4,12 @@
 * :mod:`~pendulab.servo_pendulum.derivation`: the sympy linearization of §2.2;
 * :mod:`~pendulab.servo_pendulum.truth`: the nonlinear truth behind ``data/``;
 * :mod:`~pendulab.servo_pendulum.experiments`: the recordings synthesized on it;
-* :mod:`~pendulab.servo_pendulum.identification`: pendulum, servo, the gain
-  ``K``, and the whole chain on a folder of recordings.
+* :mod:`~pendulab.servo_pendulum.identification`: pendulum, servo, and the
+  whole chain on a folder of recordings;
+* :mod:`~pendulab.servo_pendulum.plant_gain`: the gain ``K`` of the full plant.
 """
 
-from . import derivation, experiments, identification, models, truth
+from . import derivation, experiments, identification, models, plant_gain, truth
 from .identification import (
     PendulumIdentification,
     PlantIdentification,
@@ -33,6 +34,7 @@ __all__ = [
     "experiments",
     "identification",
     "models",
+    "plant_gain",
     "truth",
     "COMMAND_LIMIT",
     "pendulum_tf",
