@@ -71,7 +71,9 @@ def test_numpydoc_sections(name):
     assert doc.strip(), f"{name} has no docstring"
     if inspect.isclass(obj):
         if dataclasses.is_dataclass(obj) and dataclasses.fields(obj):
-            assert _section(doc, "Attributes") or _section(doc, "Parameters"), f"{name}: no Attributes section"
+            assert _section(doc, "Attributes") or _section(doc, "Parameters"), (
+                f"{name}: no Attributes section"
+            )
         return
     if _needs_parameters(obj):
         assert _section(doc, "Parameters"), f"{name}: no Parameters section"

@@ -69,11 +69,9 @@ def _imports(name: str, path: Path) -> set[str]:
                 module = node.module or ""
             if module.split(".")[0] != "pendulab":
                 continue
-            # "from . import x" imports the submodule x.
-            candidates = [f"{module}.{a.name}" for a in node.names]
-            found.update(c for c in candidates if c in MODULES) or None
-            if not any(c in MODULES for c in candidates):
-                found.add(module)
+            # "from . import x" imports the submodule x; "from .m import f" the module m.
+            submodules = {f"{module}.{a.name}" for a in node.names} & set(MODULES)
+            found.update(submodules or {module})
     return {m for m in found if m != name}
 
 
@@ -82,7 +80,7 @@ GRAPH = {name: _imports(name, path) for name, path in MODULES.items()}
 
 
 def _unit(module: str) -> str | None:
-    """The top-level module or subpackage of ``pendulab.x.y`` (``x``), or None for the package root."""
+    """The top-level module or subpackage ``x`` of ``pendulab.x.y``; None for the root."""
     parts = module.split(".")
     return parts[1] if len(parts) > 1 else None
 
@@ -103,8 +101,12 @@ def test_imports_point_down(name):
         unit = _unit(target)
         if unit is None or unit == source:
             continue
-        assert LAYERS[unit] <= LAYERS[source], f"{name} (layer {LAYERS[source]}) imports {target} (layer {LAYERS[unit]})"
-        assert not (unit in SYSTEMS and source in SYSTEMS), f"{name} imports another system: {target}"
+        assert LAYERS[unit] <= LAYERS[source], (
+            f"{name} (layer {LAYERS[source]}) imports {target} (layer {LAYERS[unit]})"
+        )
+        assert not (unit in SYSTEMS and source in SYSTEMS), (
+            f"{name} imports another system: {target}"
+        )
 
 
 def test_no_import_cycles():
