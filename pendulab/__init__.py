@@ -34,6 +34,7 @@ def data_path(name: str) -> Path:
     Returns
     -------
     pathlib.Path
+        ``DATA_DIR / name``; the file itself is not checked.
 
     Raises
     ------
@@ -43,7 +44,8 @@ def data_path(name: str) -> Path:
     """
     if not DATA_DIR.is_dir():
         raise FileNotFoundError(
-            f"the recordings are expected in {DATA_DIR}, which does not exist; pendulab finds its data/ "
-            "folder only when run from a clone of the repository (pip install -e .)"
+            f"the recordings are expected in {DATA_DIR}, which does not exist; "
+            "pendulab finds its data/ folder only when run from a clone of the repository "
+            "(pip install -e .)"
         )
     return DATA_DIR / name

@@ -46,10 +46,16 @@ def _check_method(method: str) -> str:
 
 @runtime_checkable
 class DiscreteController(Protocol):
-    """What a sampled loop needs of a controller: a sample time, a reset and one update per sample.
+    """What a sampled loop needs of a controller: a sample time, a reset and an update.
 
-    :class:`DiscretePID` satisfies it; so can any other implementation (for
-    example a fractional-order controller with a short memory).
+    One update runs per sample. :class:`DiscretePID` satisfies it; so can any
+    other implementation (for example a fractional-order controller with a
+    short memory).
+
+    Attributes
+    ----------
+    sample_time : float
+        Sample time ``Ts`` at which :meth:`update` is called (s).
     """
 
     sample_time: float
@@ -58,14 +64,26 @@ class DiscreteController(Protocol):
         """Return to the initial state (zero memory)."""
 
     def update(self, error: float) -> float:
-        """Take the error ``e[k]`` and return the command ``u[k]``."""
+        """Take the error ``e[k]`` and return the command ``u[k]``.
+
+        Parameters
+        ----------
+        error : float
+            Error ``e[k]`` at the current sample (rad).
+
+        Returns
+        -------
+        float
+            Command ``u[k]`` for the current sample (rad).
+        """
 
 
 @runtime_checkable
 class Controller(Protocol):
-    """A continuous-time controller design: a name, a frequency response and a sampled implementation.
+    """A continuous-time controller design: a name, a frequency response and an implementation.
 
-    :class:`PID` satisfies it.
+    The implementation is the sampled (discrete) controller that runs the
+    design. :class:`PID` satisfies it.
     """
 
     @property
@@ -73,10 +91,35 @@ class Controller(Protocol):
         """A short label, e.g. ``"PID"``."""
 
     def frequency_response(self, omega) -> ct.FrequencyResponseData:
-        """``C(j omega)`` at the given frequencies (rad/s)."""
+        """``C(j omega)`` at the given frequencies.
+
+        Parameters
+        ----------
+        omega : array_like
+            Frequencies (rad/s).
+
+        Returns
+        -------
+        control.FrequencyResponseData
+            The complex response ``C(j omega)`` at ``omega`` (command rad per
+            rad of error).
+        """
 
     def implementation(self, sample_time: float, method: str) -> DiscreteController:
-        """The difference equations that run at sample time ``sample_time`` (s)."""
+        """The difference equations that run at sample time ``sample_time``.
+
+        Parameters
+        ----------
+        sample_time : float
+            Sample time ``Ts`` (s).
+        method : {"backward_diff", "tustin", "zoh"}
+            Discretization method, one of :data:`METHODS`.
+
+        Returns
+        -------
+        DiscreteController
+            The stateful discrete controller, reset to zero memory.
+        """
 
 
 def _substitute(
@@ -139,7 +182,7 @@ class PID:
 
     @property
     def name(self) -> str:
-        """``"P"``, ``"PI"``, ``"PD"`` or ``"PID"`` (with ``"+filter"`` for a filtered derivative)."""
+        """``"P"``, ``"PI"``, ``"PD"`` or ``"PID"`` (``"+filter"`` for a filtered derivative)."""
         letters = "P" + ("I" if self.ki else "") + ("D" if self.kd else "")
         return letters + ("+filter" if self.kd and self.derivative_filter else "")
 
@@ -149,7 +192,14 @@ class PID:
         return not (self.kd and self.derivative_filter == 0)
 
     def transfer_function(self) -> ct.TransferFunction:
-        """The continuous ``C(s)`` (improper if the derivative is unfiltered)."""
+        """The continuous ``C(s)`` (improper if the derivative is unfiltered).
+
+        Returns
+        -------
+        control.TransferFunction
+            ``C(s)`` from error ``e`` (rad) to command ``u`` (rad), in
+            parallel form over the common denominator ``s (Tf s + 1)``.
+        """
         Tf = self.derivative_filter
         # kp + ki/s + kd s/(Tf s + 1) over the common denominator s (Tf s + 1).
         den = np.polymul([1.0, 0.0] if self.ki else [1.0], [Tf, 1.0] if self.kd else [1.0])
@@ -169,6 +219,25 @@ class PID:
         unfiltered derivative has no ZOH equivalent; for backward difference
         and Tustin the substitution ``s = (z - 1)/(Ts z)`` or
         ``s = (2/Ts)(z - 1)/(z + 1)`` is applied to ``C(s)`` directly.
+
+        Parameters
+        ----------
+        sample_time : float
+            Sample time ``Ts`` (s).
+        method : {"backward_diff", "tustin", "zoh"}, default "tustin"
+            Discretization method, one of :data:`METHODS`.
+
+        Returns
+        -------
+        control.TransferFunction
+            Discrete ``C(z)`` from error ``e`` (rad) to command ``u`` (rad),
+            with sample time ``Ts``.
+
+        Raises
+        ------
+        ValueError
+            If ``method`` is unknown, or is ``"zoh"`` for an unfiltered
+            derivative.
         """
         _check_method(method)
         continuous = self.transfer_function()
@@ -227,11 +296,26 @@ class PID:
         Returns
         -------
         control.FrequencyResponseData
+            The complex response ``C(j omega)`` at ``omega`` (command rad per
+            rad of error).
         """
         return self.transfer_function().frequency_response(np.asarray(omega, dtype=float))
 
     def implementation(self, sample_time: float, method: str = "tustin") -> DiscretePID:
-        """The stateful discrete controller (see :class:`DiscretePID`)."""
+        """The stateful discrete controller (see :class:`DiscretePID`).
+
+        Parameters
+        ----------
+        sample_time : float
+            Sample time ``Ts`` (s).
+        method : {"backward_diff", "tustin", "zoh"}, default "tustin"
+            Discretization method, one of :data:`METHODS`.
+
+        Returns
+        -------
+        DiscretePID
+            The difference equations of this controller, reset to zero memory.
+        """
         return DiscretePID(self, sample_time, method)
 
 
@@ -264,9 +348,11 @@ class DiscretePID:
     Parameters
     ----------
     pid : PID
+        The continuous design to implement.
     sample_time : float
-        Ts (s).
-    method : {"backward_diff", "tustin", "zoh"}
+        Sample time ``Ts`` (s).
+    method : {"backward_diff", "tustin", "zoh"}, default "tustin"
+        Discretization method, one of :data:`METHODS`.
     """
 
     def __init__(self, pid: PID, sample_time: float, method: str = "tustin"):
@@ -276,7 +362,8 @@ class DiscretePID:
         Ts, Tf, kd = self.sample_time, pid.derivative_filter, pid.kd
         if method == "zoh" and kd and Tf == 0:
             raise ValueError(
-                "an unfiltered derivative has no zero-order-hold equivalent; add a derivative filter"
+                "an unfiltered derivative has no zero-order-hold equivalent; "
+                "add a derivative filter"
             )
         if method == "backward_diff":
             self.alpha, self.beta = Tf / (Tf + Ts), kd / (Tf + Ts)
@@ -293,7 +380,18 @@ class DiscretePID:
         self.previous_error = 0.0
 
     def update(self, error: float) -> float:
-        """One sample: take ``e[k]`` (rad), return ``u[k]`` (rad, saturated)."""
+        """One sample: take ``e[k]`` (rad), return ``u[k]`` (rad, saturated).
+
+        Parameters
+        ----------
+        error : float
+            Error ``e[k]`` at the current sample (rad).
+
+        Returns
+        -------
+        float
+            Command ``u[k]`` (rad), saturated to ``pid.output_limit`` if set.
+        """
         pid, Ts = self.pid, self.sample_time
         if self.method == "backward_diff":
             increment = pid.ki * Ts * error
@@ -314,7 +412,19 @@ class DiscretePID:
         return float(output)
 
     def c_code(self, function_name: str = "controller_update") -> str:
-        """A C function running these difference equations (floats, static state)."""
+        """A C function running these difference equations (floats, static state).
+
+        Parameters
+        ----------
+        function_name : str, default "controller_update"
+            Name of the generated C function, ``float name(float e)``.
+
+        Returns
+        -------
+        str
+            The C source of the function, one statement per line; it takes
+            the error (rad) and returns the command (rad).
+        """
         pid, Ts = self.pid, self.sample_time
         f = _c_float
         if self.method == "backward_diff":
@@ -325,7 +435,8 @@ class DiscretePID:
             increment = f"{f(pid.ki * Ts)} * e_prev"
         lines = [
             f"/* {pid.name} controller, Ts = {Ts:g} s, {self.method}:",
-            f"   kp = {pid.kp:g}, ki = {pid.ki:g} 1/s, kd = {pid.kd:g} s, Tf = {pid.derivative_filter:g} s. */",
+            f"   kp = {pid.kp:g}, ki = {pid.ki:g} 1/s, kd = {pid.kd:g} s, "
+            f"Tf = {pid.derivative_filter:g} s. */",
             f"float {function_name}(float e)",
             "{",
             "    static float integral = 0.0f, derivative = 0.0f, e_prev = 0.0f;",
@@ -339,7 +450,8 @@ class DiscretePID:
                 f"    const float limit = {f(pid.output_limit)};  /* rad */",
                 "    if (u > limit || u < -limit) {",
                 "        /* clamping anti-windup: do not integrate further into saturation */",
-                "        if ((increment > 0.0f && u > 0.0f) || (increment < 0.0f && u < 0.0f)) i_next = integral;",
+                "        if ((increment > 0.0f && u > 0.0f) || (increment < 0.0f && u < 0.0f)) "
+                "i_next = integral;",
                 "        u = u > limit ? limit : -limit;",
                 "    }",
             ]
@@ -363,6 +475,25 @@ def difference_equation(controller: ct.TransferFunction) -> tuple[np.ndarray, np
     """``(b, a)`` of ``u[k] = sum b_i e[k-i] - sum_{i>=1} a_i u[k-i]`` for a discrete ``C(z)``.
 
     Coefficients are in powers of ``z^-1`` with ``a[0] = 1``.
+
+    Parameters
+    ----------
+    controller : control.TransferFunction
+        A discrete-time, single-input single-output ``C(z)``.
+
+    Returns
+    -------
+    b : numpy.ndarray
+        Numerator coefficients, padded to the denominator's length (command
+        per unit of error, e.g. rad/rad).
+    a : numpy.ndarray
+        Denominator coefficients, normalized so that ``a[0] = 1``
+        (dimensionless).
+
+    Raises
+    ------
+    ValueError
+        If ``controller`` is a continuous-time transfer function.
     """
     if controller.isctime():
         raise ValueError("difference_equation needs a discrete-time transfer function")
@@ -374,7 +505,21 @@ def difference_equation(controller: ct.TransferFunction) -> tuple[np.ndarray, np
 
 
 def format_difference_equation(controller: ct.TransferFunction, digits: int = 6) -> str:
-    """The difference equation of a discrete ``C(z)`` as one line of text."""
+    """The difference equation of a discrete ``C(z)`` as one line of text.
+
+    Parameters
+    ----------
+    controller : control.TransferFunction
+        A discrete-time, single-input single-output ``C(z)``.
+    digits : int, default 6
+        Significant digits of the printed coefficients; coefficients within
+        ``10**-digits`` of 1 in magnitude are printed without a factor.
+
+    Returns
+    -------
+    str
+        ``"u[k] = ..."`` in terms of ``e[k-i]`` and ``u[k-i]``.
+    """
     b, a = difference_equation(controller)
 
     def term(coefficient, signal, lag, first):
@@ -387,7 +532,10 @@ def format_difference_equation(controller: ct.TransferFunction, digits: int = 6)
             if np.isclose(abs(coefficient), 1.0, rtol=0, atol=10.0**-digits)
             else f"{abs(coefficient):.{digits}g} "
         )
-        return f"{' ' if not first else ''}{sign}{' ' if not first else ''}{magnitude}{signal}[{index}]"
+        return (
+            f"{' ' if not first else ''}{sign}{' ' if not first else ''}"
+            f"{magnitude}{signal}[{index}]"
+        )
 
     parts = []
     for lag, coefficient in enumerate(b):

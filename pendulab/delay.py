@@ -101,6 +101,25 @@ def pade(delay: float, order: int) -> ct.TransferFunction:
     """Padé approximation of ``e^{-s delay}`` of the given order, as a transfer function.
 
     Wraps :func:`control.pade`, which returns ``(num, den)``.
+
+    Parameters
+    ----------
+    delay : float
+        Dead time to approximate (s), ``>= 0``.
+    order : int
+        Order of the approximation (degree of numerator and denominator),
+        ``>= 1``.
+
+    Returns
+    -------
+    control.TransferFunction
+        The rational approximation of ``e^{-s delay}`` (dimensionless, unit
+        gain at every frequency).
+
+    Raises
+    ------
+    ValueError
+        If ``delay`` is negative or ``order`` is less than 1.
     """
     if delay < 0:
         raise ValueError(f"delay must be non-negative, got {delay:g} s")
@@ -116,6 +135,20 @@ def pade_phase_error(delay: float, order: int, frequencies: np.ndarray) -> np.nd
     The phase is summed from the angles of ``jw`` seen from each zero and
     pole, each continuous in ``w``, so it needs no unwrapping and is right at
     any single frequency.
+
+    Parameters
+    ----------
+    delay : float
+        Dead time (s), ``>= 0``.
+    order : int
+        Order of the Padé approximation, ``>= 1``.
+    frequencies : array_like
+        Frequencies ``w`` (rad/s).
+
+    Returns
+    -------
+    numpy.ndarray
+        Phase error at each frequency (rad); zero at ``w = 0``.
     """
     w = np.atleast_1d(np.asarray(frequencies, dtype=float))
     approximation = pade(delay, order)
@@ -136,11 +169,26 @@ def pade_phase_error(delay: float, order: int, frequencies: np.ndarray) -> np.nd
 
 
 def pade_validity_frequency(delay: float, order: int, tolerance_deg: float = 5.0) -> float:
-    """Largest frequency (rad/s) below which the Padé phase is within ``tolerance_deg`` of ``-w delay``.
+    """Largest frequency (rad/s) below which the Padé phase is close to the exact phase.
 
-    The phase error of a Padé approximation grows monotonically from zero, so
-    the answer is the first crossing of the tolerance, found by bisection on
-    a logarithmic grid.
+    Close means within ``tolerance_deg`` of ``-w delay``. The phase error of a
+    Padé approximation grows monotonically from zero, so the answer is the
+    first crossing of the tolerance, found by bisection on a logarithmic grid.
+
+    Parameters
+    ----------
+    delay : float
+        Dead time (s).
+    order : int
+        Order of the Padé approximation, ``>= 1``.
+    tolerance_deg : float, default 5.0
+        Largest accepted phase error (degrees).
+
+    Returns
+    -------
+    float
+        The frequency at which the phase error reaches the tolerance
+        (rad/s); ``inf`` if ``delay <= 0`` or the error never reaches it.
     """
     from scipy.optimize import brentq
 
@@ -163,11 +211,28 @@ def pade_validity_frequency(delay: float, order: int, tolerance_deg: float = 5.0
 
 
 def crossover_limit(delay: float, phase_budget_deg: float = 30.0) -> float:
-    """Largest crossover frequency (rad/s) at which the delay costs at most ``phase_budget_deg``.
+    """Largest crossover frequency (rad/s) at which the delay costs at most the phase budget.
 
     The delay's phase is ``-w delay``, so ``w_max = budget / delay``; the
     report's rule (at most 30 degrees, for a 60-degree phase margin) with
     0.065 s gives 8.06 rad/s.
+
+    Parameters
+    ----------
+    delay : float
+        Dead time (s), ``> 0``.
+    phase_budget_deg : float, default 30.0
+        Phase lag the delay may cost at crossover (degrees).
+
+    Returns
+    -------
+    float
+        The largest crossover frequency ``w_max`` (rad/s).
+
+    Raises
+    ------
+    ValueError
+        If ``delay`` is not positive.
     """
     if delay <= 0:
         raise ValueError(f"delay must be positive, got {delay:g} s")
@@ -180,12 +245,42 @@ def design_delay(dead_time: float, sample_time: float) -> float:
     A zero-order hold delays the signal it reconstructs by ``Ts/2`` on
     average, so a sampled controller adds half a sample to the plant's dead
     time (report §3.1: 0.06 + 0.005 = 0.065 s).
+
+    Parameters
+    ----------
+    dead_time : float
+        Dead time of the plant (s).
+    sample_time : float
+        Sample time ``Ts`` of the controller (s).
+
+    Returns
+    -------
+    float
+        ``dead_time + sample_time / 2`` (s).
     """
     return float(dead_time + sample_time / 2.0)
 
 
 def delay_samples(delay: float, sample_time: float) -> int:
-    """Whole samples of dead time, ``round(delay / Ts)``; raises if ``delay`` is not a multiple."""
+    """Whole samples of dead time, ``round(delay / Ts)``.
+
+    Parameters
+    ----------
+    delay : float
+        Dead time (s); must be a whole number of samples.
+    sample_time : float
+        Sample time ``Ts`` (s).
+
+    Returns
+    -------
+    int
+        Number of samples of dead time (dimensionless).
+
+    Raises
+    ------
+    ValueError
+        If ``delay`` is not a multiple of ``sample_time`` (to 1e-9 relative).
+    """
     n = int(round(delay / sample_time))
     if abs(n * sample_time - delay) > 1e-9 * max(1.0, delay):
         raise ValueError(
@@ -199,6 +294,21 @@ def frequency_response(system: ct.LTI, frequencies: np.ndarray, delay: float = 0
 
     python-control cannot hold a dead time inside a continuous transfer
     function; its frequency response is exact all the same.
+
+    Parameters
+    ----------
+    system : control.TransferFunction or control.StateSpace
+        Continuous-time, single input and output.
+    frequencies : array_like
+        Frequencies ``w`` (rad/s).
+    delay : float, default 0.0
+        Dead time (s).
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex ``G(jw) e^{-jw delay}`` at each frequency, flattened (output
+        units per input unit).
     """
     w = np.asarray(frequencies, dtype=float)
     return np.asarray(system(1j * w), dtype=complex).ravel() * np.exp(-1j * w * delay)

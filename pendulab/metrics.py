@@ -8,7 +8,18 @@ __all__ = ["percent_error", "fit_percent", "rms", "best_scale"]
 
 
 def rms(x: np.ndarray) -> float:
-    """Root mean square."""
+    """Root mean square.
+
+    Parameters
+    ----------
+    x : array_like
+        Samples of a signal (any unit).
+
+    Returns
+    -------
+    float
+        ``sqrt(mean(x**2))``, in the unit of ``x``.
+    """
     x = np.asarray(x, dtype=float)
     return float(np.sqrt(np.mean(x**2)))
 
@@ -18,6 +29,23 @@ def percent_error(measured: np.ndarray, simulated: np.ndarray) -> float:
 
     This is the error measure used for Table 1 of the lab report; the report
     does not define its own, so the number is ours, not a reproduction.
+
+    Parameters
+    ----------
+    measured : array_like
+        Measured response ``y`` (any unit, e.g. rad).
+    simulated : array_like
+        Model response ``y_model`` at the same samples, in the same unit.
+
+    Returns
+    -------
+    float
+        The relative error (percent).
+
+    Raises
+    ------
+    ValueError
+        If ``measured`` is identically zero.
     """
     y = np.asarray(measured, dtype=float)
     error = y - np.asarray(simulated, dtype=float)
@@ -28,7 +56,26 @@ def percent_error(measured: np.ndarray, simulated: np.ndarray) -> float:
 
 
 def fit_percent(measured: np.ndarray, simulated: np.ndarray) -> float:
-    """MATLAB's ``compare`` fit, ``100 (1 - ||y - y_model|| / ||y - mean(y)||)`` (%)."""
+    """MATLAB's ``compare`` fit, ``100 (1 - ||y - y_model|| / ||y - mean(y)||)`` (%).
+
+    Parameters
+    ----------
+    measured : array_like
+        Measured response ``y`` (any unit, e.g. rad).
+    simulated : array_like
+        Model response ``y_model`` at the same samples, in the same unit.
+
+    Returns
+    -------
+    float
+        The fit (percent); 100 for a perfect model, negative for a model
+        worse than the mean of the measurement.
+
+    Raises
+    ------
+    ValueError
+        If ``measured`` is constant.
+    """
     y = np.asarray(measured, dtype=float)
     error = y - np.asarray(simulated, dtype=float)
     spread = float(np.linalg.norm(y - y.mean()))
@@ -42,6 +89,24 @@ def best_scale(measured: np.ndarray, unit_response: np.ndarray) -> float:
 
     Used where a response is linear in one unknown, such as the strength of a
     tap on the pendulum.
+
+    Parameters
+    ----------
+    measured : array_like
+        Measured response ``y`` (any unit, e.g. rad).
+    unit_response : array_like
+        Response ``y1`` of the model to a unit value of the unknown, at the
+        same samples.
+
+    Returns
+    -------
+    float
+        The scale ``c`` (unit of ``y`` per unit of ``y1``).
+
+    Raises
+    ------
+    ValueError
+        If ``unit_response`` is identically zero.
     """
     y1 = np.asarray(unit_response, dtype=float)
     energy = float(y1 @ y1)

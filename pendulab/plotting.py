@@ -57,7 +57,23 @@ def use_style() -> None:
 
 
 def figure(nrows: int = 1, ncols: int = 1, **kwargs):
-    """``plt.subplots`` in the book style; returns ``(fig, axes)``."""
+    """``plt.subplots`` in the book style; returns ``(fig, axes)``.
+
+    Parameters
+    ----------
+    nrows, ncols : int, default 1
+        Shape of the grid of axes.
+    **kwargs
+        Passed on to :func:`matplotlib.pyplot.subplots`; ``layout`` defaults
+        to ``"constrained"``.
+
+    Returns
+    -------
+    fig : matplotlib.figure.Figure
+        The new figure.
+    axes : matplotlib.axes.Axes or numpy.ndarray of Axes
+        Its axes, as :func:`matplotlib.pyplot.subplots` returns them.
+    """
     use_style()
     kwargs.setdefault("layout", "constrained")
     return plt.subplots(nrows, ncols, **kwargs)
@@ -87,12 +103,25 @@ def plot_series(
     Parameters
     ----------
     ax : matplotlib.axes.Axes
+        The axes to draw on.
     t : array_like
         Time (s), shared by every series.
     series : dict
         ``label -> values`` (rad); drawn in order, first as the recording.
-    degrees : bool
+    ylabel : str, default "angle (deg)"
+        Label of the vertical axis.
+    degrees : bool, default True
         Convert radians to degrees for display.
+    xlim : tuple of float, optional
+        Time window ``(start, end)`` to show (s); the vertical range is fitted
+        to the data inside it.
+    legend : bool, default True
+        Draw a legend on ``ax``.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        ``ax``, drawn on.
     """
     scale = 180.0 / np.pi if degrees else 1.0
     t = np.asarray(t, float)
@@ -131,7 +160,21 @@ def plot_response_grid(
     Parameters
     ----------
     panels : list of dict
-        Each with ``"title"``, ``"t"``, ``"series"`` and optionally ``"xlim"``.
+        Each with ``"title"``, ``"t"`` (s), ``"series"`` (rad) and optionally
+        ``"xlim"`` (s), as for :func:`plot_series`.
+    ncols : int, default 2
+        Panels per row.
+    ylabel : str, default "angle (deg)"
+        Label of every vertical axis.
+    degrees : bool, default True
+        Convert radians to degrees for display.
+    height : float, default 2.6
+        Height of one row of panels (inches).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The grid, with one legend below it.
     """
     nrows = int(np.ceil(len(panels) / ncols))
     fig, axes = figure(nrows, ncols, figsize=(7.0, height * nrows), squeeze=False)
@@ -161,14 +204,32 @@ def plot_noise_sensitivity(
 ):
     """Estimates against sensor-noise level, one line per estimator (median, min-max band).
 
-    ``frame`` is the output of :func:`pendulab.identification.noise_sensitivity`,
-    optionally with a ``sample_time`` column (one panel per sample time).
+    Parameters
+    ----------
+    frame : pandas.DataFrame
+        The output of :func:`pendulab.identification.noise_sensitivity`:
+        columns ``estimator``, ``noise_std`` (rad) and ``quantity``,
+        optionally with a ``sample_time`` column (s; one panel per sample
+        time).
+    truth : float, optional
+        Noise-free value of ``quantity``, drawn as a dotted line (its unit).
+    quantity : str, default "natural_frequency"
+        Column of ``frame`` to plot.
+    ylabel : str, default "natural frequency (rad/s)"
+        Label of the vertical axis.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure; noise levels are shown in degrees.
     """
     groups = [(None, frame)] if "sample_time" not in frame else list(frame.groupby("sample_time"))
     fig, axes = figure(1, len(groups), figsize=(7.0, 3.6), sharey=True, squeeze=False)
     colors = [COLORS["report"], COLORS["extra"], COLORS["model"]]
     for ax, (sample_time, part) in zip(axes.flat, groups, strict=False):
-        for color, (name, rows) in zip(colors, part.groupby("estimator", sort=False), strict=False):
+        for color, (name, rows) in zip(
+            colors, part.groupby("estimator", sort=False), strict=False
+        ):
             stats = rows.groupby("noise_std")[quantity].agg(["median", "min", "max"])
             x = np.rad2deg(stats.index.to_numpy())
             ax.plot(x, stats["median"], "o-", color=color, label=name, ms=3)
@@ -185,10 +246,23 @@ def plot_noise_sensitivity(
 
 
 def plot_local_damping(frame, lines: dict | None = None, curves: dict | None = None):
-    """Damping ratio against swing amplitude (from :func:`pendulab.identification.local_damping`).
+    """Damping ratio against swing amplitude, from :func:`pendulab.identification.local_damping`.
 
-    ``lines`` maps a label to a constant damping ratio drawn for comparison;
-    ``curves`` maps a label to ``(amplitudes in rad, damping ratios)``.
+    Parameters
+    ----------
+    frame : pandas.DataFrame
+        Columns ``amplitude`` (rad) and ``damping_ratio`` (dimensionless).
+    lines : dict, optional
+        ``label -> damping ratio`` (dimensionless), drawn as constant lines
+        for comparison.
+    curves : dict, optional
+        ``label -> (amplitudes, damping ratios)`` (rad, dimensionless), drawn
+        as curves.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure; amplitudes are shown in degrees on a log scale.
     """
     fig, ax = figure(figsize=(7.0, 3.6))
     ax.plot(
@@ -202,7 +276,9 @@ def plot_local_damping(frame, lines: dict | None = None, curves: dict | None = N
     styles = [COLORS["model"], COLORS["report"], COLORS["extra"]]
     for color, (label, value) in zip(styles, (lines or {}).items(), strict=False):
         ax.axhline(value, color=color, ls="--", label=label)
-    for (label, (x, y)), color in zip((curves or {}).items(), [COLORS["truth"], "0.3"], strict=False):
+    for (label, (x, y)), color in zip(
+        (curves or {}).items(), [COLORS["truth"], "0.3"], strict=False
+    ):
         ax.plot(np.rad2deg(np.asarray(x)), y, color=color, lw=1.6, label=label)
     ax.set_xscale("log")
     ax.set_xlabel("swing amplitude (deg)")
@@ -219,11 +295,21 @@ def plot_bode(
     Parameters
     ----------
     frequencies : array_like
-        rad/s.
+        Frequencies (rad/s).
     responses : dict
-        ``label -> complex response`` (e.g. from :func:`pendulab.delay.frequency_response`).
+        ``label -> complex response`` at ``frequencies`` (e.g. from
+        :func:`pendulab.delay.frequency_response`).
     marks : dict, optional
-        ``label -> frequencies`` drawn as vertical dotted lines (e.g. crossovers).
+        ``label -> frequencies`` (rad/s) drawn as vertical dotted lines (e.g.
+        crossovers).
+    phase_wrap : bool, default False
+        Wrap the phase into ``[-180, 180)`` degrees instead of unwrapping it.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Magnitude (dB) above phase (deg), sharing a logarithmic frequency
+        axis.
     """
     w = np.asarray(frequencies, float)
     fig, (top, bottom) = figure(2, 1, figsize=(7.0, 5.2), sharex=True)
@@ -256,9 +342,26 @@ def plot_bode(
 
 
 def plot_root_locus(loci, poles, zeros, *, marked: dict | None = None, xlim=None, ylim=None):
-    """Root locus branches (from :func:`control.root_locus_map`), open-loop poles (x) and zeros (o).
+    """Root locus branches, open-loop poles (x) and zeros (o).
 
-    ``marked`` maps a label to closed-loop poles drawn as filled dots.
+    Parameters
+    ----------
+    loci : array_like
+        Closed-loop poles along the locus (rad/s, complex), one column per
+        branch, as from :func:`control.root_locus_map`.
+    poles : array_like
+        Open-loop poles (rad/s, complex).
+    zeros : array_like
+        Open-loop zeros (rad/s, complex).
+    marked : dict, optional
+        ``label -> closed-loop poles`` (rad/s, complex), drawn as filled dots.
+    xlim, ylim : tuple of float, optional
+        Ranges of the real and imaginary axes (1/s and rad/s).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The s-plane figure.
     """
     fig, ax = figure(figsize=(6.0, 4.6))
     loci = np.asarray(loci, complex)
@@ -282,7 +385,9 @@ def plot_root_locus(loci, poles, zeros, *, marked: dict | None = None, xlim=None
         ms=7,
         label="zeros",
     )
-    for (label, where), color in zip((marked or {}).items(), [COLORS["extra"], COLORS["truth"]], strict=False):
+    for (label, where), color in zip(
+        (marked or {}).items(), [COLORS["extra"], COLORS["truth"]], strict=False
+    ):
         ax.plot(np.real(where), np.imag(where), "o", color=color, ms=6, label=label)
     ax.axvline(0.0, color="0.3", lw=0.8)
     ax.axhline(0.0, color="0.3", lw=0.8)
@@ -308,14 +413,41 @@ def plot_xy(
     vlines: dict | None = None,
     markers: bool = False,
 ):
-    """Several curves against a shared ``x``, with optional labelled reference lines; returns the figure."""
+    """Several curves against a shared ``x``, with optional labelled reference lines.
+
+    Parameters
+    ----------
+    x : array_like
+        Shared abscissa (any unit).
+    series : dict
+        ``label -> y values`` at ``x`` (any unit).
+    xlabel, ylabel : str
+        Labels of the axes, with their units.
+    logx, logy : bool, default False
+        Logarithmic horizontal or vertical axis.
+    hlines : dict, optional
+        ``label -> y value`` drawn as dashed horizontal lines.
+    vlines : dict, optional
+        ``label -> x value`` drawn as dotted vertical lines.
+    markers : bool, default False
+        Mark each point as well as joining them.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure.
+    """
     fig, ax = figure()
     styles = [COLORS["model"], COLORS["report"], COLORS["extra"], COLORS["truth"], "0.3"]
     for color, (label, y) in zip(styles, series.items(), strict=False):
         ax.plot(x, y, "o-" if markers else "-", ms=3, color=color, label=label)
-    for (label, value), color in zip((hlines or {}).items(), ["0.3", COLORS["truth"]], strict=False):
+    for (label, value), color in zip(
+        (hlines or {}).items(), ["0.3", COLORS["truth"]], strict=False
+    ):
         ax.axhline(value, color=color, ls="--", lw=1.0, label=label)
-    for (label, value), color in zip((vlines or {}).items(), ["0.3", COLORS["truth"]], strict=False):
+    for (label, value), color in zip(
+        (vlines or {}).items(), ["0.3", COLORS["truth"]], strict=False
+    ):
         ax.axvline(value, color=color, ls=":", lw=1.0, label=label)
     if logx:
         ax.set_xscale("log")

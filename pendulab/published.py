@@ -142,7 +142,24 @@ VALUES: dict[str, PublishedValue] = {entry.key: entry for entry in _ENTRIES}
 
 
 def get(key: str) -> PublishedValue:
-    """The published value with this key (``KeyError`` names the key if unknown)."""
+    """The published value with this key.
+
+    Parameters
+    ----------
+    key : str
+        Identifier of the value, e.g. ``"pendulum.ar_c1"`` (a key of
+        :data:`VALUES`).
+
+    Returns
+    -------
+    PublishedValue
+        The number as the document states it, with its unit and source.
+
+    Raises
+    ------
+    KeyError
+        If no published value has this key; the message names the key.
+    """
     try:
         return VALUES[key]
     except KeyError:
@@ -150,7 +167,20 @@ def get(key: str) -> PublishedValue:
 
 
 def relative_difference(ours: float | complex, theirs: float | complex) -> float:
-    """``|ours - theirs| / |theirs|`` (``inf`` if ``theirs`` is zero and they differ)."""
+    """``|ours - theirs| / |theirs|`` (``inf`` if ``theirs`` is zero and they differ).
+
+    Parameters
+    ----------
+    ours : float or complex
+        The reproduced value (same unit as ``theirs``).
+    theirs : float or complex
+        The published value, the reference.
+
+    Returns
+    -------
+    float
+        The relative difference (dimensionless); 0 if both are zero.
+    """
     difference = abs(complex(ours) - complex(theirs))
     scale = abs(complex(theirs))
     if scale == 0:
@@ -239,10 +269,12 @@ class ConsistencyCheck:
 
     @property
     def published(self) -> PublishedValue:
+        """The :class:`PublishedValue` being checked, looked up by :attr:`key`."""
         return get(self.key)
 
     @property
     def consistent(self) -> bool:
+        """Whether the recomputed value is within :attr:`tolerance` of the published one."""
         return relative_difference(self.recomputed, self.published.value) <= self.tolerance
 
 
@@ -257,6 +289,12 @@ def consistency_checks(section: str | None = None) -> list[ConsistencyCheck]:
     ----------
     section : str, optional
         Keep only checks of values from sections starting with this, e.g. ``"§2.3"``.
+
+    Returns
+    -------
+    list of ConsistencyCheck
+        One check per published value that the report's other numbers
+        determine, in the order of the report.
     """
     c1, c2 = _value("pendulum.ar_c1"), _value("pendulum.ar_c2")
     ts = 0.01
@@ -346,8 +384,8 @@ def consistency_checks(section: str | None = None) -> list[ConsistencyCheck]:
             "ss.A43",
             -(servo_pole**2),
             "-p^2 with p = -14.6789",
-            "Row 4 of A has alpha = 272.08, not p^2 = 215.47: its servo poles are real and distinct "
-            "(about -9.1 and -29.9 rad/s), not the double pole of §2.3.1.",
+            "Row 4 of A has alpha = 272.08, not p^2 = 215.47: its servo poles are real and "
+            "distinct (about -9.1 and -29.9 rad/s), not the double pole of §2.3.1.",
         ),
         ConsistencyCheck(
             "ss.A44",
@@ -381,7 +419,22 @@ def consistency_checks(section: str | None = None) -> list[ConsistencyCheck]:
 
 
 def consistency_table(section: str | None = None) -> pd.DataFrame:
-    """:func:`consistency_checks` as a table: published, recomputed, status and finding."""
+    """:func:`consistency_checks` as a table: published, recomputed, status and finding.
+
+    Parameters
+    ----------
+    section : str, optional
+        Keep only checks of values from sections starting with this, e.g.
+        ``"§2.3"``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns: quantity, section, published, recomputed from the document,
+        how, difference (%) and status (``"consistent"`` or
+        ``"inconsistent: "`` followed by the finding). Values are printed in
+        their published units.
+    """
     records = []
     for check in consistency_checks(section):
         entry = check.published
@@ -402,7 +455,14 @@ def consistency_table(section: str | None = None) -> pd.DataFrame:
 
 
 def lab_report_transfer_function():
-    """``G(s)`` exactly as printed at the end of §2.4.1 (without the delay)."""
+    """``G(s)`` exactly as printed at the end of §2.4.1 (without the delay).
+
+    Returns
+    -------
+    control.TransferFunction
+        From the servo command ``u`` (rad) to the pendulum angle ``theta``
+        (rad).
+    """
     import control as ct
 
     pole = _value("servo.pole")
@@ -415,7 +475,15 @@ def lab_report_transfer_function():
 
 
 def lab_report_state_space():
-    """The four-state model exactly as printed in §2.4.2."""
+    """The four-state model exactly as printed in §2.4.2.
+
+    Returns
+    -------
+    control.StateSpace
+        States ``theta``, ``theta_dot``, ``phi``, ``phi_dot`` (rad, rad/s,
+        rad, rad/s); input the servo command ``u`` (rad), output ``theta``
+        (rad).
+    """
     import control as ct
 
     v = _value
@@ -444,7 +512,12 @@ class PublishedClaim:
 
     Attributes
     ----------
-    key, document, section : str
+    key : str
+        Identifier, e.g. ``"pd.stable"``.
+    document : str
+        :data:`LAB_REPORT` or :data:`THESIS`.
+    section : str
+        Section of the document, e.g. ``"§3.5"``.
     text : str
         The claim, in English, as close to the document as possible.
     """
@@ -489,7 +562,28 @@ CLAIMS: dict[str, PublishedClaim] = {claim.key: claim for claim in _CLAIMS}
 
 
 def claims_table(rows: list[tuple]) -> pd.DataFrame:
-    """Claims against evidence: rows of ``(key, evidence, holds)``, ``holds`` True, False or None (partly)."""
+    """Claims against evidence, one row per claim.
+
+    Parameters
+    ----------
+    rows : list of tuples
+        ``(key, evidence, holds)``: the key of a claim in :data:`CLAIMS`, our
+        evidence in one sentence, and whether the claim holds (``True``,
+        ``False`` or ``None`` for partly).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns: claim, section, our evidence and status (``"reproduced"``,
+        ``"does not hold"`` or ``"partly"``).
+
+    Raises
+    ------
+    KeyError
+        If a key is not in :data:`CLAIMS`.
+    ValueError
+        If ``holds`` is not ``True``, ``False`` or ``None``.
+    """
     records = []
     for key, evidence, holds in rows:
         claim = CLAIMS[key]

@@ -130,6 +130,8 @@ class Imu:
         Returns
         -------
         ImuStream
+            The estimator, before its first sample; each update returns the
+            estimated angle (rad).
         """
         return ImuStream(self, sample_time, rng, initial_estimate)
 
@@ -214,7 +216,9 @@ class ImuStream:
 
 @dataclass(frozen=True)
 class Potentiometer:
-    """An angle potentiometer read by an analogue-to-digital converter: white noise, then quantization.
+    """An angle potentiometer read by an analogue-to-digital converter.
+
+    Its reading is the angle plus white noise, then quantized.
 
     Attributes
     ----------

@@ -28,11 +28,18 @@ def local_damping(t: np.ndarray, theta: np.ndarray) -> pd.DataFrame:
     every amplitude; a ``zeta`` that grows with amplitude is the signature
     of aerodynamic (quadratic) drag.
 
+    Parameters
+    ----------
+    t : array_like
+        Sample times (s).
+    theta : array_like
+        Free response, about its rest value (rad).
+
     Returns
     -------
     pandas.DataFrame
         Columns ``time`` (s), ``amplitude`` (rad, geometric mean of the two
-        peaks) and ``damping_ratio``.
+        peaks) and ``damping_ratio`` (dimensionless).
     """
     times, peaks = peak_envelope(t, theta)
     ratio = peaks[:-2] / peaks[2:]
@@ -52,7 +59,7 @@ class AmplitudeDamping:
     Attributes
     ----------
     viscous_damping_ratio : float
-        ``zeta`` extrapolated to zero amplitude.
+        ``zeta`` extrapolated to zero amplitude (dimensionless).
     quadratic_drag : float
         ``c`` (1/rad) of a drag torque ``c |theta_dot| theta_dot`` per unit inertia,
         from the slope: an aerodynamic term dissipates, per cycle, as much as a
@@ -63,7 +70,18 @@ class AmplitudeDamping:
     quadratic_drag: float
 
     def damping_ratio(self, amplitude):
-        """The fitted line at ``amplitude`` (rad)."""
+        """The fitted line at ``amplitude`` (rad).
+
+        Parameters
+        ----------
+        amplitude : float or array_like
+            Swing amplitude ``A`` (rad).
+
+        Returns
+        -------
+        float or numpy.ndarray
+            Damping ratio ``zeta(A)`` (dimensionless), shaped like ``amplitude``.
+        """
         return self.viscous_damping_ratio + 4.0 * self.quadratic_drag * np.asarray(amplitude) / (
             3.0 * np.pi
         )
@@ -75,6 +93,23 @@ def fit_amplitude_damping(local: pd.DataFrame) -> AmplitudeDamping:
     Weighted least squares: each squared residual is weighted by the
     squared amplitude, because the log decrement of small swings is
     dominated by sensor noise.
+
+    Parameters
+    ----------
+    local : pandas.DataFrame
+        Columns ``amplitude`` (rad) and ``damping_ratio`` (dimensionless), as
+        returned by :func:`local_damping`; at least three rows.
+
+    Returns
+    -------
+    AmplitudeDamping
+        The fitted viscous damping ratio (dimensionless) and quadratic drag
+        coefficient (1/rad).
+
+    Raises
+    ------
+    ValueError
+        If ``local`` has fewer than three rows.
     """
     amplitude = local["amplitude"].to_numpy()
     zeta = local["damping_ratio"].to_numpy()

@@ -1,4 +1,6 @@
-"""Autoregressive models of a free response: the report's AR(2) least squares, and instrumental variables.
+"""Autoregressive models of a free response: AR(2) least squares and instrumental variables.
+
+The least-squares fit is the report's; instrumental variables remove its bias.
 
 A sampled free response of a second-order system obeys
 ``theta(k+2) = c1 theta(k+1) + c2 theta(k)`` exactly; the report fits
@@ -24,6 +26,16 @@ def ar2_least_squares(theta: np.ndarray) -> np.ndarray:
     Returns ``[c1, c2] = [-a, -b]`` in the report's notation, where the
     discrete characteristic polynomial is ``z^2 + a z + b``.
 
+    Parameters
+    ----------
+    theta : array_like
+        Uniformly sampled free response (rad).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``[c1, c2]`` (dimensionless).
+
     Notes
     -----
     The regressors are measured angles, so sensor noise sits on both sides of
@@ -43,6 +55,24 @@ def ar2_instrumental_variables(theta: np.ndarray, lag: int = 2) -> np.ndarray:
     The instruments are the measurements ``lag`` and ``lag + 1`` samples older
     than the regressors; white sensor noise in them is uncorrelated with the
     equation error, so the estimate is consistent where least squares is not.
+
+    Parameters
+    ----------
+    theta : array_like
+        Uniformly sampled free response (rad).
+    lag : int, default 2
+        How many samples older than the regressors the instruments are
+        (samples), ``>= 1``.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``[c1, c2]`` (dimensionless).
+
+    Raises
+    ------
+    ValueError
+        If ``lag`` is less than 1.
     """
     y = np.asarray(theta, dtype=float)
     if lag < 1:
@@ -55,12 +85,38 @@ def ar2_instrumental_variables(theta: np.ndarray, lag: int = 2) -> np.ndarray:
 
 
 def ar_discrete_poles(coefficients: np.ndarray) -> np.ndarray:
-    """Roots of ``z^2 - c1 z - c2``, upper half-plane first."""
+    """Roots of ``z^2 - c1 z - c2``, upper half-plane first.
+
+    Parameters
+    ----------
+    coefficients : array_like
+        ``[c1, c2]``, as returned by :func:`ar2_least_squares` (dimensionless).
+
+    Returns
+    -------
+    numpy.ndarray
+        The two discrete poles ``z`` (complex, dimensionless), sorted by
+        decreasing imaginary part.
+    """
     c1, c2 = coefficients
     poles = np.roots([1.0, -c1, -c2]).astype(complex)
     return poles[np.argsort(-poles.imag)]
 
 
 def discrete_to_continuous_poles(poles: np.ndarray, sample_time: float) -> np.ndarray:
-    """Map discrete poles to continuous ones with ``s = ln(z) / Ts`` (rad/s)."""
+    """Map discrete poles to continuous ones with ``s = ln(z) / Ts`` (rad/s).
+
+    Parameters
+    ----------
+    poles : array_like
+        Discrete poles ``z`` (complex, dimensionless).
+    sample_time : float
+        Sample time ``Ts`` (s).
+
+    Returns
+    -------
+    numpy.ndarray
+        Continuous poles ``s`` (complex, rad/s), principal branch of the
+        logarithm.
+    """
     return np.log(np.asarray(poles, dtype=complex)) / sample_time

@@ -94,7 +94,16 @@ class TwoPoleFit:
         return percent_overshoot(self.damping_ratio)
 
     def to_dict(self) -> dict:
-        """Plain numbers for JSON output."""
+        """Plain numbers for JSON output.
+
+        Returns
+        -------
+        dict
+            ``gain`` (output units per input unit, times 1/s^2), ``beta``
+            (1/s), ``alpha`` (1/s^2), ``poles`` (rad/s, as ``[real, imag]``
+            pairs), ``dc_gain`` (output units per input unit),
+            ``overshoot_percent`` (%) and ``rms_error`` (output units).
+        """
         return {
             "gain": self.gain,
             "beta": self.beta,
@@ -145,7 +154,15 @@ class CriticallyDampedFit(_CriticallyDamped):
     rms_error: float
 
     def to_dict(self) -> dict:
-        """Plain numbers for JSON output."""
+        """Plain numbers for JSON output.
+
+        Returns
+        -------
+        dict
+            ``pole`` (rad/s), ``gain`` (output units per input unit, times
+            1/s^2), ``dc_gain`` (output units per input unit), ``delay`` (s)
+            and ``rms_error`` (output units).
+        """
         return {
             "pole": self.pole,
             "gain": self.gain,
@@ -179,7 +196,15 @@ class SettlingTimeFit(_CriticallyDamped):
     pole_exact: float
 
     def to_dict(self) -> dict:
-        """Plain numbers for JSON output."""
+        """Plain numbers for JSON output.
+
+        Returns
+        -------
+        dict
+            ``settling_time`` (s), ``pole`` and ``pole_exact`` (rad/s),
+            ``gain`` (output units per input unit, times 1/s^2) and
+            ``dc_gain`` (output units per input unit).
+        """
         return {
             "settling_time": self.settling_time,
             "pole": self.pole,
@@ -253,6 +278,8 @@ def fit_two_pole_step(recording: Recording, output: str = "phi", delay: float = 
     Returns
     -------
     TwoPoleFit
+        ``gamma`` (output units per input unit, times 1/s^2), ``beta``
+        (1/s), ``alpha`` (1/s^2) and the RMS residual (output units).
     """
     step, t, y = step_signals(recording, output)
     target = y - _rest_level(y, step)
@@ -317,6 +344,8 @@ def fit_critically_damped_step(
     Returns
     -------
     CriticallyDampedFit
+        The double pole ``p`` (rad/s), the DC gain (output units per input
+        unit), the dead time ``tau`` (s) and the RMS residual (output units).
     """
     step, t, y = step_signals(recording, output)
     target = y - _rest_level(y, step)
@@ -370,6 +399,9 @@ def fit_settling_time_rule(
     Returns
     -------
     SettlingTimeFit
+        The 2 % settling time (s), the DC gain (output units per input unit)
+        and the poles of the report's rule and of an exact double pole
+        (rad/s).
     """
     step, t, y = step_signals(recording, output)
     target = y - _rest_level(y, step)

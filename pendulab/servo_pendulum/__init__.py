@@ -1,4 +1,4 @@
-"""The servo-pendulum of the lab report: its models, its truth model, its experiments and its identification.
+"""The servo-pendulum of the lab report: models, truth model, experiments and identification.
 
 * :mod:`~pendulab.servo_pendulum.models`: the linear models and the rig's limits;
 * :mod:`~pendulab.servo_pendulum.derivation`: the sympy linearization of §2.2;

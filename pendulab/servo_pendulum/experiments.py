@@ -298,7 +298,8 @@ def simulate_loop_experiment(
             x = x + np.array([0.0, experiment.kick_rate, 0.0, 0.0])
         measured[k] = imu.update(x[0], x[1])
         commands[k] = controller.update(experiment.reference - measured[k])
-        # During [k dt, (k+1) dt] the servo sees command k - whole - 1 until k dt + fraction, then k - whole.
+        # During [k dt, (k+1) dt] the servo sees command k - whole - 1 until k dt + fraction,
+        # then k - whole.
         switch = t[k] + fraction
         x = advance(x, t[k], switch, applied(k - whole - 1))
         x = advance(x, switch, t[k] + dt, applied(k - whole))

@@ -1,4 +1,6 @@
-"""Identification of the servo-pendulum rig: pendulum, servo, and the gain ``K`` of the full plant (report §2.2–2.4).
+"""Identification of the servo-pendulum rig: pendulum, servo and plant gain (report §2.2–2.4).
+
+The plant gain is the gain ``K`` of the full plant.
 
 Each ``identify_*`` function takes validated
 :class:`~pendulab.data.Recording` objects and returns a result object
@@ -119,7 +121,7 @@ class PendulumIdentification:
 
     @property
     def ar_denominator(self) -> tuple[float, float]:
-        """``(a1, a0)`` of ``s^2 + a1 s + a0`` from the AR(2) poles, as the report writes its model."""
+        """``(a1, a0)`` of ``s^2 + a1 s + a0`` from the AR(2) poles, as the report writes it."""
         p = self.ar_continuous_poles
         return float(-np.sum(p).real), float(np.prod(p).real)
 
@@ -134,7 +136,18 @@ class PendulumIdentification:
         return pendulum_tf(*self.ar_natural_frequency_and_damping)
 
     def to_dict(self) -> dict:
-        """Plain numbers for JSON output."""
+        """Plain numbers for JSON output.
+
+        Returns
+        -------
+        dict
+            ``source``, ``sample_time`` (s), ``continuous_poles`` (rad/s, as
+            ``[real, imag]`` pairs), ``natural_frequency`` and its standard
+            deviation (rad/s), ``damping_ratio`` and its standard deviation
+            (dimensionless), the ``estimator`` in words, and the AR(2)
+            ``ar_coefficients`` (dimensionless), ``ar_discrete_poles``
+            (dimensionless) and ``ar_continuous_poles`` (rad/s).
+        """
         return {
             "source": self.source,
             "sample_time": self.sample_time,
@@ -161,6 +174,9 @@ def identify_pendulum(recording: Recording) -> PendulumIdentification:
     Returns
     -------
     PendulumIdentification
+        The report's AR(2) coefficients, discrete poles and continuous poles
+        (rad/s) beside the damped-sinusoid fit of ``omega_n`` (rad/s) and
+        ``zeta`` (dimensionless).
 
     Raises
     ------
@@ -208,7 +224,15 @@ class ServoStep:
     settling: SettlingTimeFit
 
     def to_dict(self) -> dict:
-        """Plain numbers for JSON output."""
+        """Plain numbers for JSON output.
+
+        Returns
+        -------
+        dict
+            ``source``, ``step_time`` (s), ``step_amplitude`` (rad), and the
+            ``free``, ``critical`` and ``settling_rule`` fits, each as its own
+            ``to_dict`` gives it.
+        """
         return {
             "source": self.source,
             "step_time": self.step.time,
@@ -267,6 +291,9 @@ class ServoIdentification:
         Returns
         -------
         pandas.DataFrame
+            Columns: recording, u (rad), free poles (rad/s), free overshoot
+            (%), t_s (s), -4/t_s (rad/s), critical p (rad/s), gamma (1/s^2),
+            DC gain (dimensionless) and dead time (s).
         """
         rows = []
         for s in self.steps:
@@ -287,7 +314,18 @@ class ServoIdentification:
         return pd.DataFrame.from_records(rows)
 
     def to_dict(self) -> dict:
-        """Plain numbers for JSON output."""
+        """Plain numbers for JSON output.
+
+        Returns
+        -------
+        dict
+            ``critical``: the averaged ``pole`` (rad/s), ``gain`` (1/s^2) and
+            ``dc_gain`` (dimensionless); ``free``: per-step ``poles`` (rad/s,
+            as ``[real, imag]`` pairs) and ``overshoot_percent`` (%);
+            ``delay``: the worst dead time (s); ``settling_rule``: the average
+            ``settling_time`` (s), ``pole`` and ``pole_exact`` (rad/s); and
+            ``per_step``: :meth:`ServoStep.to_dict` of each step.
+        """
         free = [s.free for s in self.steps]
         return {
             "critical": {"pole": self.pole, "gain": self.gain, "dc_gain": self.dc_gain},
@@ -316,6 +354,8 @@ def identify_servo(recordings: list[Recording]) -> ServoIdentification:
     Returns
     -------
     ServoIdentification
+        The three fits of every step, and their averages: pole (rad/s),
+        ``gamma`` (1/s^2), worst dead time (s) and settling time (s).
     """
     if not recordings:
         raise ValueError("identify_servo needs at least one recording")
@@ -367,6 +407,8 @@ def find_rig_files(folder: str | Path) -> RigFiles:
     Returns
     -------
     RigFiles
+        The paths of the free response, the servo steps and the full-plant
+        steps, each list sorted by name.
 
     Raises
     ------
@@ -408,7 +450,14 @@ class RigIdentification:
     plant: PlantIdentification
 
     def to_dict(self) -> dict:
-        """Plain numbers for JSON output."""
+        """Plain numbers for JSON output.
+
+        Returns
+        -------
+        dict
+            ``pendulum``, ``servo`` and ``plant``, each as its own
+            ``to_dict`` gives it.
+        """
         return {
             "pendulum": self.pendulum.to_dict(),
             "servo": self.servo.to_dict(),
@@ -432,6 +481,7 @@ def identify_rig(folder: str | Path, fit_pendulum_damping: bool = True) -> RigId
     Returns
     -------
     RigIdentification
+        The pendulum, servo and full-plant identifications.
     """
     files = find_rig_files(folder)
     pendulum = identify_pendulum(load_recording(files.pendulum, "pendulum"))

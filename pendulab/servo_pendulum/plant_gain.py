@@ -1,4 +1,4 @@
-"""The gain ``K`` of the full servo-pendulum plant, by regression on its step recordings (report §2.4.1)."""
+"""The gain ``K`` of the full servo-pendulum plant, by regression on its steps (report §2.4.1)."""
 
 from __future__ import annotations
 
@@ -32,7 +32,7 @@ class PlantStepFit:
     delay : float
         Best dead time (s).
     gain : float
-        This step's own least-squares ``K``.
+        This step's own least-squares ``K`` (dimensionless).
     t : numpy.ndarray
         Time (s).
     measured : numpy.ndarray
@@ -55,16 +55,25 @@ class PlantStepFit:
         Parameters
         ----------
         plant_gain : float
-            ``K``.
+            ``K`` (dimensionless).
 
         Returns
         -------
         numpy.ndarray
+            The pendulum angle at each time in ``t``, rest value removed
+            (rad).
         """
         return plant_gain * self.unit_response
 
     def to_dict(self) -> dict:
-        """Plain numbers for JSON output."""
+        """Plain numbers for JSON output.
+
+        Returns
+        -------
+        dict
+            ``source``, ``delay`` (s) and ``gain`` (this step's own ``K``,
+            dimensionless).
+        """
         return {"source": self.source, "delay": self.delay, "gain": self.gain}
 
 
@@ -75,7 +84,7 @@ class PlantIdentification:
     Attributes
     ----------
     plant_gain : float
-        ``K``.
+        ``K`` (dimensionless).
     servo_gain, servo_pole : float
         ``gamma`` (1/s^2) and ``p`` (rad/s) of the servo used.
     natural_frequency, damping_ratio : float
@@ -146,6 +155,8 @@ class PlantIdentification:
         Returns
         -------
         pandas.DataFrame
+            Columns: recording, u (rad), dead time (s), own K
+            (dimensionless) and the error over ``window`` (%).
         """
         rows = []
         for s in self.steps:
@@ -163,7 +174,18 @@ class PlantIdentification:
         return pd.DataFrame.from_records(rows)
 
     def to_dict(self) -> dict:
-        """Plain numbers for JSON output."""
+        """Plain numbers for JSON output.
+
+        Returns
+        -------
+        dict
+            ``plant_gain`` (``K``, dimensionless), ``numerator_gain``
+            (``K gamma``, 1/s^2), ``servo`` (``pole`` in rad/s, ``gain`` in
+            1/s^2), ``pendulum`` (``natural_frequency`` in rad/s,
+            ``damping_ratio`` dimensionless, ``a1`` in 1/s, ``a0`` in 1/s^2
+            and ``source`` in words), ``delay`` (worst dead time, s) and
+            ``per_step`` (:meth:`PlantStepFit.to_dict` of each step).
+        """
         return {
             "plant_gain": self.plant_gain,
             "numerator_gain": self.numerator_gain,
@@ -264,6 +286,13 @@ def identify_plant(
     Returns
     -------
     PlantIdentification
+        The common ``K`` (dimensionless), the servo and pendulum used (with
+        the refitted damping ratio if asked) and the per-step fits.
+
+    Raises
+    ------
+    ValueError
+        If ``recordings`` is empty.
     """
     if not recordings:
         raise ValueError("identify_plant needs at least one recording")

@@ -1,4 +1,4 @@
-"""The documented "truth" of the servo-pendulum rig: the nonlinear model behind the recordings in ``data/``.
+"""The documented "truth" of the servo-pendulum rig: the nonlinear model behind ``data/``.
 
 The lab report's measurements are not public. The recordings shipped in
 ``data/`` are simulated from the nonlinear model below, with the effects the
@@ -46,7 +46,12 @@ __all__ = [
 
 @dataclass(frozen=True)
 class PendulumTruth:
-    """Pendulum: ``theta_ddot = -wn^2 sin(theta) - 2 zeta wn theta_dot - c |theta_dot| theta_dot + K phi_ddot cos(theta)``.
+    """The pendulum: a nonlinear, lightly and quadratically damped pendulum on the servo arm.
+
+    Its equation of motion is::
+
+        theta_ddot = -wn^2 sin(theta) - 2 zeta wn theta_dot
+                     - c |theta_dot| theta_dot + K phi_ddot cos(theta)
 
     Attributes
     ----------
@@ -65,24 +70,37 @@ class PendulumTruth:
     quadratic_drag: float = 0.13
 
     def equivalent_damping_ratio(self, amplitude: float) -> float:
-        """Damping ratio of the linear model with the same energy loss per cycle at ``amplitude`` (rad)."""
+        """Damping ratio of the linear model with the same energy loss per cycle at ``amplitude``.
+
+        Parameters
+        ----------
+        amplitude : float
+            Swing amplitude ``A`` (rad).
+
+        Returns
+        -------
+        float
+            ``zeta + 4 c A / (3 pi)`` (dimensionless).
+        """
         return self.damping_ratio + 4.0 * self.quadratic_drag * amplitude / (3.0 * np.pi)
 
 
 @dataclass(frozen=True)
 class ServoTruth:
-    """Servo arm: a second-order position loop, ``phi_ddot = wn^2 (g u(t - tau) - phi) - 2 zeta wn phi_dot``.
+    """The servo arm: a second-order position loop with a dead time.
 
-    The parameters depend on the direction of the move (the elastic band).
+    Its equation of motion is
+    ``phi_ddot = wn^2 (g u(t - tau) - phi) - 2 zeta wn phi_dot``. The
+    parameters depend on the direction of the move (the elastic band).
 
     Attributes
     ----------
     pole_ccw, pole_cw : float
         ``-omega_n`` for moves towards positive / negative ``phi`` (rad/s).
     dc_gain_ccw, dc_gain_cw : float
-        Final ``phi / u`` for those moves.
+        Final ``phi / u`` for those moves (dimensionless, rad per rad).
     damping_ratio : float
-        1 for a critically damped servo.
+        ``zeta`` (dimensionless); 1 for a critically damped servo.
     """
 
     pole_ccw: float = -15.4
@@ -92,7 +110,21 @@ class ServoTruth:
     damping_ratio: float = 1.0
 
     def parameters(self, direction: float) -> tuple[float, float]:
-        """``(omega_n, dc_gain)`` for a move of sign ``direction``."""
+        """``(omega_n, dc_gain)`` for a move of sign ``direction``.
+
+        Parameters
+        ----------
+        direction : float
+            Sign of the move: ``>= 0`` towards positive ``phi``
+            (counter-clockwise), negative towards negative ``phi``.
+
+        Returns
+        -------
+        omega_n : float
+            Natural frequency of the servo for this move (rad/s).
+        dc_gain : float
+            Final ``phi / u`` for this move (dimensionless).
+        """
         if direction >= 0:
             return -self.pole_ccw, self.dc_gain_ccw
         return -self.pole_cw, self.dc_gain_cw
@@ -154,6 +186,8 @@ def noiseless(truth: TruthModel, **changes) -> TruthModel:
     Returns
     -------
     TruthModel
+        A copy of ``truth`` with a noiseless, unfiltered IMU and an ideal
+        potentiometer, and ``changes`` applied.
     """
     return replace(
         truth,
@@ -178,7 +212,7 @@ def dynamics(truth: TruthModel, omega: float, dc_gain: float, command: float):
     omega : float
         Servo natural frequency for this move (rad/s).
     dc_gain : float
-        Servo final angle per unit command for this move.
+        Servo final angle per unit command for this move (dimensionless).
     command : float
         The servo command ``u`` (rad), held.
 

@@ -19,13 +19,34 @@ def continuous_loop_initial_response(
     delay: float = 0.0,
     pade_order: int = 6,
 ) -> ct.TimeResponseData:
-    """Free response of the continuous loop ``u = -C(s) e^{-s delay} theta`` from plant state ``x0``.
+    """Free response of the continuous loop ``u = -C(s) e^{-s delay} theta`` from state ``x0``.
 
     The delay is replaced by a Padé approximation of ``pade_order``; an
     unfiltered derivative is given a filter 1000 times faster than the
     plant's fastest pole so that the loop has a state-space realization.
     The loop is linear: ``controller.output_limit`` is not applied.
     Outputs: ``theta`` and the command ``u``.
+
+    Parameters
+    ----------
+    plant : control.LTI
+        Continuous-time plant, from the command ``u`` (rad) to ``theta``
+        (rad).
+    controller : PID
+        The continuous controller ``C(s)``.
+    T : array_like
+        Times at which to evaluate the response (s), starting at 0.
+    x0 : array_like
+        Initial state of the plant (its state units, e.g. rad and rad/s).
+    delay : float, default 0.0
+        Dead time between the controller and the plant (s).
+    pade_order : int, default 6
+        Order of the Padé approximation of the delay.
+
+    Returns
+    -------
+    control.TimeResponseData
+        Outputs ``theta`` (rad) and ``u`` (rad) at the times ``T`` (s).
     """
     sys = ct.ss(plant)
     pid = controller
@@ -37,7 +58,8 @@ def continuous_loop_initial_response(
     controller_ss = ct.ss(pid.transfer_function())
     feedback_path = controller_ss
     if delay > 0:
-        # For a product b * a, python-control orders the states [a, b]: controller first, then delay.
+        # For a product b * a, python-control orders the states [a, b]: controller first,
+        # then delay.
         feedback_path = ct.ss(pade(delay, pade_order)) * controller_ss
     closed = ct.feedback(sys, feedback_path, sign=-1)
     # The controller is switched on at t = 0 without a derivative kick: its filter starts in

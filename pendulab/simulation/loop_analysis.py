@@ -1,4 +1,6 @@
-"""Linear analysis of a loop: the exact sampled closed loop, its stability, and every crossing of its Bode plot.
+"""Linear analysis of a loop: the exact sampled closed loop, its stability, its Bode crossings.
+
+The crossings are every gain and phase crossing of the loop's Bode plot.
 
 :func:`discrete_loop` is the linear model of
 :func:`pendulab.simulation.sampled_loop.simulate_sampled_loop`;
@@ -55,13 +57,35 @@ def _discrete_parts(plant: ct.LTI, controller: ct.TransferFunction, dead_time_sa
 def discrete_loop(
     plant: ct.LTI, controller: ct.TransferFunction, dead_time_samples: int = 0
 ) -> ct.StateSpace:
-    """Discrete closed loop ``T(z) = L / (1 + L)`` with ``L = G_zoh(z) z^-n C(z)``, as a state space.
+    """Discrete closed loop ``T(z) = L / (1 + L)`` with ``L = G_zoh(z) z^-n C(z)``.
 
     ``G_zoh`` is the exact ZOH discretization of the plant at the
     controller's sample time; ``z^-n`` is the whole-sample dead time. This is
     the linear model of :func:`simulate_sampled_loop` (no saturation, no
     noise). It is built from state-space pieces, which stay accurate where
     the polynomials of a 4th-order plant sampled at 100 Hz would not.
+
+    Parameters
+    ----------
+    plant : control.LTI
+        Continuous-time plant ``G(s)``, from the command ``u`` (rad) to the
+        measured angle ``theta`` (rad).
+    controller : control.TransferFunction
+        Discrete-time controller ``C(z)``; its sample time ``Ts`` (s) is the
+        loop's.
+    dead_time_samples : int, default 0
+        Dead time ``n`` between the controller and the plant (samples).
+
+    Returns
+    -------
+    control.StateSpace
+        The discrete closed loop from the reference to ``theta`` (rad per
+        rad), with sample time ``Ts``.
+
+    Raises
+    ------
+    ValueError
+        If ``controller`` is not discrete-time with a sample time.
     """
     plant_d, delay = _discrete_parts(plant, controller, dead_time_samples)
     loop = plant_d * (delay * ct.ss(controller) if delay is not None else ct.ss(controller))
@@ -76,6 +100,23 @@ def discrete_loop_poles(
     These are the eigenvalues of the closed loop's state matrix, so a
     controller pole cancelled by a plant zero (the PI integrator against the
     plant's zeros at ``z = 1``) still shows: it is a mode of the command ``u``.
+
+    Parameters
+    ----------
+    plant : control.LTI
+        Continuous-time plant ``G(s)``, from the command ``u`` (rad) to the
+        measured angle ``theta`` (rad).
+    controller : control.TransferFunction
+        Discrete-time controller ``C(z)``; its sample time ``Ts`` (s) is the
+        loop's.
+    dead_time_samples : int, default 0
+        Dead time ``n`` between the controller and the plant (samples).
+
+    Returns
+    -------
+    numpy.ndarray
+        The closed-loop poles ``z`` (complex, dimensionless), sorted by
+        decreasing magnitude.
     """
     poles = np.linalg.eigvals(np.asarray(discrete_loop(plant, controller, dead_time_samples).A))
     return poles[np.argsort(-np.abs(poles))]
@@ -89,6 +130,22 @@ def loop_stability(
     Marginal means the largest pole magnitude is 1 within
     :data:`MARGINAL_TOLERANCE`: a mode that neither grows nor decays, such as
     the PI integrator that the plant's zeros at the origin hide from ``theta``.
+
+    Parameters
+    ----------
+    plant : control.LTI
+        Continuous-time plant ``G(s)``, from the command ``u`` (rad) to the
+        measured angle ``theta`` (rad).
+    controller : control.TransferFunction
+        Discrete-time controller ``C(z)``; its sample time ``Ts`` (s) is the
+        loop's.
+    dead_time_samples : int, default 0
+        Dead time ``n`` between the controller and the plant (samples).
+
+    Returns
+    -------
+    str
+        ``"stable"``, ``"marginally stable"`` or ``"unstable"``.
     """
     largest = float(np.max(np.abs(discrete_loop_poles(plant, controller, dead_time_samples))))
     if largest < 1.0 - MARGINAL_TOLERANCE:
@@ -101,7 +158,26 @@ def loop_stability(
 def loop_is_stable(
     plant: ct.LTI, controller: ct.TransferFunction, dead_time_samples: int = 0
 ) -> bool:
-    """True if every closed-loop pole lies strictly inside the unit circle (see :func:`loop_stability`)."""
+    """True if every closed-loop pole lies strictly inside the unit circle.
+
+    See :func:`loop_stability`; a marginally stable loop is not stable.
+
+    Parameters
+    ----------
+    plant : control.LTI
+        Continuous-time plant ``G(s)``, from the command ``u`` (rad) to the
+        measured angle ``theta`` (rad).
+    controller : control.TransferFunction
+        Discrete-time controller ``C(z)``; its sample time ``Ts`` (s) is the
+        loop's.
+    dead_time_samples : int, default 0
+        Dead time ``n`` between the controller and the plant (samples).
+
+    Returns
+    -------
+    bool
+        Whether :func:`loop_stability` says ``"stable"``.
+    """
     return loop_stability(plant, controller, dead_time_samples) == "stable"
 
 
@@ -127,7 +203,15 @@ class LoopCrossings:
     gain_margins: np.ndarray
 
     def to_dict(self) -> dict:
-        """Plain numbers for JSON output."""
+        """Plain numbers for JSON output.
+
+        Returns
+        -------
+        dict
+            ``gain_crossovers`` (rad/s), ``phase_margins_deg`` (deg),
+            ``phase_crossovers`` (rad/s) and ``gain_margins`` (absolute, not
+            dB), each a list of floats.
+        """
         return {
             "gain_crossovers": [float(w) for w in self.gain_crossovers],
             "phase_margins_deg": [float(m) for m in self.phase_margins],
@@ -176,6 +260,8 @@ def loop_crossings(
     Returns
     -------
     LoopCrossings
+        The gain crossovers (rad/s) with their phase margins (deg), and the
+        phase crossovers (rad/s) with their gain margins (absolute).
     """
     w = DEFAULT_FREQUENCIES if frequencies is None else np.asarray(frequencies, dtype=float)
 
@@ -207,20 +293,37 @@ def actuator_limit_sweep(
     pade_order: int = 6,
     frequencies: np.ndarray | None = None,
 ):
-    """Proportional gains against closed-loop bandwidth and the peak of ``|S_u| = |C / (1 + C G)|``.
+    """Proportional gains against closed-loop bandwidth and the peak of ``|S_u|``.
 
-    For each ``kp``: whether the continuous loop ``kp G e^{-s delay}`` is
-    stable (delay by Padé of ``pade_order``), the upper -3 dB frequency of
+    ``S_u = C / (1 + C G)`` maps the reference to the command. For each
+    ``kp``: whether the continuous loop ``kp G e^{-s delay}`` is stable
+    (delay by Padé of ``pade_order``), the upper -3 dB frequency of
     ``|T| = |C G / (1 + C G)|`` (rad/s) and the peak of ``|S_u|`` over
     frequency. A reference of amplitude ``r`` asks for a command up to
     ``r * max|S_u|``, which must stay within the servo's +/- pi/3.
+
+    Parameters
+    ----------
+    plant : control.LTI
+        Continuous-time plant ``G(s)``, from the command ``u`` (rad) to
+        ``theta`` (rad).
+    gains : iterable of float
+        Proportional gains ``kp`` to try (rad of command per rad of error).
+    delay : float, default 0.0
+        Dead time of the loop (s).
+    pade_order : int, default 6
+        Order of the Padé approximation of the delay used for the stability
+        check.
+    frequencies : array_like, optional
+        Frequency grid (rad/s); default 4000 points from 0.1 to 1000 rad/s.
 
     Returns
     -------
     pandas.DataFrame
         Columns ``kp``, ``stable``, ``bandwidth`` (rad/s: NaN if ``|T|`` never
         reaches -3 dB, infinite if it is still above at the top of the
-        frequency grid) and ``su_peak`` (over the grid).
+        frequency grid) and ``su_peak`` (over the grid, rad of command per
+        rad of reference).
     """
     w = np.logspace(-1, 3, 4000) if frequencies is None else np.asarray(frequencies, float)
     G = frequency_response(plant, w, delay)

@@ -178,9 +178,13 @@ def simulate_tap(
     ----------
     plant : control.StateSpace
         Continuous plant whose state ``rate_state`` is the pendulum's angular velocity.
-    controller : DiscretePID
+    controller : DiscreteController
+        The sampled controller, e.g. a :class:`~pendulab.controllers.DiscretePID`;
+        it is reset first.
     duration, kick_time : float
-        s.
+        Length of the simulation and time of the tap (s).
+    rate_state : int, default 1
+        Index of the pendulum's angular velocity (rad/s) in the plant's state.
     measured : array_like, optional
         Recorded angle at the same samples (rad).
     **options
@@ -191,7 +195,8 @@ def simulate_tap(
     strength : float
         Fitted tap strength (rad/s), or 1 without ``measured``.
     response : control.TimeResponseData
-        The response to a unit tap.
+        The response to a unit tap (1 rad/s), as :func:`simulate_sampled_loop`
+        returns it (angles in rad).
     """
     sys = ct.ss(plant)
     kick = np.zeros(sys.nstates)

@@ -1,4 +1,7 @@
-"""Tables of loop analyses for the chapters: every crossing with its margin, and stability per discretization."""
+"""Tables of loop analyses for the chapters: crossings with their margins, stability per method.
+
+The method is the discretization of the controller.
+"""
 
 from __future__ import annotations
 
@@ -13,7 +16,18 @@ __all__ = ["crossings_table", "stability_table"]
 
 
 def crossings_table(loop: ct.LTI, label: str, delay: float, max_frequency: float = 150.0):
-    """Every crossing of a loop's Bode plot up to ``max_frequency`` (rad/s), without and with ``delay`` (s).
+    """Every crossing of a loop's Bode plot up to ``max_frequency``, without and with ``delay``.
+
+    Parameters
+    ----------
+    loop : control.LTI
+        The loop gain ``L(s)`` without the dead time.
+    label : str
+        Name of the loop, repeated in the ``loop`` column.
+    delay : float
+        Dead time of the second set of rows (s).
+    max_frequency : float, default 150.0
+        Top of the frequency grid searched (rad/s); the bottom is 0.01 rad/s.
 
     Returns
     -------
@@ -55,18 +69,29 @@ def stability_table(
     dead_time_samples: int,
     methods=("backward_diff", "tustin"),
 ):
-    """Stability of the sampled loop for each discretization and plant, without and with the dead time.
+    """Stability of the sampled loop for each discretization and plant, with and without dead time.
 
     Parameters
     ----------
     pid : PID
+        The continuous controller design, discretized by each method.
     plants : dict
-        ``name -> continuous plant``.
+        ``name -> continuous plant`` (:class:`control.LTI`, from the command
+        in rad to ``theta`` in rad).
     sample_time : float
-        Ts (s).
+        Sample time ``Ts`` (s).
     dead_time_samples : int
-    methods : iterable of str
+        Dead time of the loop (samples).
+    methods : iterable of str, default ("backward_diff", "tustin")
         Discretizations to check (ZOH is skipped for an unfiltered derivative).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per method and plant: controller, discretization, plant, the
+        :func:`~pendulab.simulation.loop_analysis.loop_stability` without and
+        with the dead time, and the largest closed-loop pole magnitude
+        ``|z|`` with the dead time (dimensionless).
     """
     rows = []
     for method in methods:
