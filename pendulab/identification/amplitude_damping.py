@@ -86,6 +86,19 @@ class AmplitudeDamping:
             3.0 * np.pi
         )
 
+    def to_dict(self) -> dict:
+        """Plain numbers for JSON output.
+
+        Returns
+        -------
+        dict
+            ``viscous_damping_ratio`` (dimensionless) and ``quadratic_drag`` (1/rad).
+        """
+        return {
+            "viscous_damping_ratio": self.viscous_damping_ratio,
+            "quadratic_drag": self.quadratic_drag,
+        }
+
 
 def fit_amplitude_damping(local: pd.DataFrame) -> AmplitudeDamping:
     """Fit :class:`AmplitudeDamping` to the output of :func:`local_damping`.
