@@ -29,14 +29,14 @@ export OPENBLAS_NUM_THREADS = 1
 export OMP_NUM_THREADS = 1
 
 test: $(STAMP)
-	$(BIN)/ruff check pendulab tests
-	$(BIN)/ruff format --check pendulab tests
+	$(BIN)/ruff check pendulab tests benchmarks
+	$(BIN)/ruff format --check pendulab tests benchmarks
 	$(BIN)/python -m pytest -n 2 --dist loadfile \
 		--nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg
 
 lint: $(STAMP)
-	$(BIN)/ruff check pendulab tests
-	$(BIN)/ruff format --check pendulab tests
+	$(BIN)/ruff check pendulab tests benchmarks
+	$(BIN)/ruff format --check pendulab tests benchmarks
 
 book: $(STAMP) $(MATHJAX)
 	rm -rf _build/html _build/.assets
