@@ -1,38 +1,90 @@
-"""The damped-sinusoid fit of a free response: an output-error estimate that white noise does not bias.
+"""The damped-sinusoid fit of a free response: an output-error estimate unbiased by white noise.
 
 Unlike the AR(2) regression, whose regressors are noisy measurements, this
 fit puts the noise only on the measured side.
+
+A pendulum released at 20 degrees is not a linear oscillator: through
+``sin(theta)`` its frequency falls with the swing amplitude ``a``,
+``omega(a) = omega_0 (1 - a^2/16 + a^4/1024)`` (Lindstedt–Poincaré), and its
+waveform gains a third harmonic ``-a^3/192 cos(3 phi)``. A linear fit
+averages the chirp into a frequency biased by tens of its own standard
+deviations. The model fitted here carries both corrections, and the slightly
+amplitude-dependent viscous decay, with the swing amplitude taken from the
+fitted envelope, so it has no more free
+parameters than the linear one and ``omega_n`` keeps its meaning: the
+small-amplitude natural frequency ``sqrt(g/l)``.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 
 import numpy as np
-from scipy.optimize import least_squares
+from scipy.optimize import curve_fit
 
 __all__ = ["DampedSinusoidFit", "fit_damped_sinusoid"]
+
+#: Name of the model fitted by :func:`fit_damped_sinusoid` (``DampedSinusoidFit.model``).
+MODEL = "pendulum-lindstedt"
+
+# Coefficients of omega(a) / omega_0 = 1 - a^2/16 + a^4/1024 and of the third
+# harmonic -a^3/192 cos(3 phi) of the pendulum theta'' = -omega_0^2 sin(theta),
+# in the amplitude ``a`` of the fundamental (checked against the exact period
+# 4 K(sin(A/2)) / omega_0 and a numerical Fourier series).
+_C2 = 1.0 / 16.0
+_C4 = 1.0 / 1024.0
+_C3 = 1.0 / 192.0
+
+#: Lag window of the HAC covariance (s): three times the correlation time of
+#: the rig's complementary filter (``Ts / (1 - a) = 0.5 s``).
+HAC_WINDOW = 1.5
+
+#: Relative uncertainty of the ``a^2`` coefficient of the frequency law as seen
+#: through the sensor, whose amplitude scale is not exactly 1: ``|H(omega)|^2 - 1``
+#: of the rig's complementary filter is 0.8 % at 8 rad/s and 1.8 % at 12 rad/s
+#: (and moves a 20-degree fit by ~9 of its noise-only sigmas at 12 rad/s); 4 %
+#: leaves room for an IMU's calibration error.
+AMPLITUDE_LAW_UNCERTAINTY = 0.04
 
 
 @dataclass(frozen=True)
 class DampedSinusoidFit:
-    """Nonlinear least-squares fit of ``theta(t) = exp(-sigma t)(A cos wd t + B sin wd t) + c``.
+    """Fit of a pendulum's free response with its amplitude-dependent frequency.
+
+    The model is ``theta(t) = a(t) cos(psi(t) - phi0) - a(t)^3/192 cos(3 (psi(t) - phi0)) + c``
+    with ``tau = t - t0``, ``R cos(phi0) = A``, ``R sin(phi0) = B``; the swing
+    amplitude ``a(t) = R e^{-sigma tau} / sqrt(1 + R^2 (1 - e^{-2 sigma tau}) / 16)``
+    (viscous decay of a pendulum, ``a' = -sigma a (1 + a^2/16)``) and the phase
+    ``psi`` is the integral of ``omega_d (1 - a^2/16 + a^4/1024)``, in closed
+    form. For small ``R`` it is the linear
+    ``exp(-sigma tau)(A cos omega_d tau + B sin omega_d tau) + c``.
 
     Attributes
     ----------
     natural_frequency, damping_ratio : float
-        ``omega_n`` (rad/s) and ``zeta``.
+        Small-amplitude ``omega_n = hypot(sigma, omega_d)`` (rad/s) and
+        ``zeta = sigma / omega_n``. With amplitude-dependent damping (drag)
+        ``zeta`` is an average over the recorded swing amplitudes.
     natural_frequency_std, damping_ratio_std : float
-        One standard deviation, from the Jacobian at the optimum and the
-        residual variance (valid if the residuals are white).
+        One standard deviation (rad/s, dimensionless): curve_fit's covariance,
+        corrected for autocorrelated residuals (HAC, Newey–West weights),
+        plus the effect of a 4 % error in the amplitude law.
     decay_rate, damped_frequency : float
-        ``sigma = zeta omega_n`` (1/s) and ``omega_d`` (rad/s).
+        ``sigma = zeta omega_n`` (1/s) and small-amplitude ``omega_d`` (rad/s).
     amplitude_cos, amplitude_sin, offset : float
-        ``A``, ``B`` and ``c`` (rad); ``A + c`` is the initial angle.
+        ``A``, ``B`` and ``c`` (rad) of the fundamental.
     residual_std : float
         Root mean square of the residuals (rad).
     t0 : float
         Time origin of the fit (s): the first sample.
+    model : str
+        Which model was fitted (``"pendulum-lindstedt"``).
+    decay_rate_std, damped_frequency_std : float
+        One standard deviation of ``sigma`` (1/s) and ``omega_d`` (rad/s).
+    white_natural_frequency_std : float
+        curve_fit's own ``omega_n`` standard deviation (rad/s), valid only for
+        white residuals; ``natural_frequency_std`` over it measures the
+        residuals' colour.
     """
 
     natural_frequency: float
@@ -46,10 +98,19 @@ class DampedSinusoidFit:
     offset: float
     residual_std: float
     t0: float
+    model: str = MODEL
+    decay_rate_std: float = float("nan")
+    damped_frequency_std: float = float("nan")
+    white_natural_frequency_std: float = float("nan")
+
+    @property
+    def amplitude(self) -> float:
+        """``R = hypot(A, B)``: the fundamental's amplitude at ``t0`` (rad)."""
+        return float(np.hypot(self.amplitude_cos, self.amplitude_sin))
 
     @property
     def poles(self) -> np.ndarray:
-        """``-sigma +/- j omega_d`` (rad/s), upper first."""
+        """``-sigma +/- j omega_d`` (rad/s) of the small-amplitude model, upper first."""
         return np.array(
             [
                 complex(-self.decay_rate, self.damped_frequency),
@@ -58,8 +119,19 @@ class DampedSinusoidFit:
         )
 
     def evaluate(self, t: np.ndarray) -> np.ndarray:
-        """The fitted curve at times ``t`` (s)."""
-        return _damped_sinusoid(
+        """The fitted curve, amplitude corrections included.
+
+        Parameters
+        ----------
+        t : array_like
+            Times (s).
+
+        Returns
+        -------
+        numpy.ndarray
+            The fitted angle at ``t`` (rad).
+        """
+        return _pendulum_model(
             np.asarray(t, float) - self.t0,
             self.decay_rate,
             self.damped_frequency,
@@ -68,10 +140,60 @@ class DampedSinusoidFit:
             self.offset,
         )
 
+    def to_dict(self) -> dict:
+        """Plain numbers (and the model's name) for JSON output.
 
-def _damped_sinusoid(tau, sigma, wd, a, b, c):
-    envelope = np.exp(-sigma * tau)
-    return envelope * (a * np.cos(wd * tau) + b * np.sin(wd * tau)) + c
+        Returns
+        -------
+        dict
+            Every attribute (rad, rad/s, 1/s as above), plus ``poles`` as
+            ``[[re, im], ...]`` (rad/s).
+        """
+        out = {k: (v if isinstance(v, str) else float(v)) for k, v in asdict(self).items()}
+        out["poles"] = [[float(p.real), float(p.imag)] for p in self.poles]
+        return out
+
+
+def _pendulum_model(tau, sigma, wd, a, b, c, kappa=1.0):
+    """The model of :class:`DampedSinusoidFit`; ``kappa`` scales ``a^2`` in the frequency law."""
+    r2 = a * a + b * b
+    sigma = max(float(sigma), 1e-9)
+    u = np.exp(-sigma * tau)
+    # Squared amplitude y = a^2 obeys y' = -2 sigma y (1 + y/16) (the viscous
+    # decay of a pendulum's fundamental, from its energy balance):
+    # y = r2 u^2 / d with d = 1 + r2 (1 - u^2) / 16, and int_0^tau y = 8 ln(d) / sigma.
+    growth = -np.expm1(-2.0 * sigma * tau)
+    d = 1.0 + _C2 * r2 * growth
+    integral_y = np.log1p(_C2 * r2 * growth) / (2.0 * _C2 * sigma)
+    integral_y2 = r2 * r2 * (-np.expm1(-4.0 * sigma * tau)) / (4.0 * sigma)
+    psi = wd * (tau - kappa * _C2 * integral_y + kappa**2 * _C4 * integral_y2)
+    scale = u / np.sqrt(d)
+    cos1, sin1 = np.cos(psi), np.sin(psi)
+    # (A + jB)^3 = P + jQ: the third harmonic's coefficients at t0.
+    p = a**3 - 3.0 * a * b * b
+    q = 3.0 * a * a * b - b**3
+    harmonic = -_C3 * scale**3 * (p * np.cos(3.0 * psi) + q * np.sin(3.0 * psi))
+    return scale * (a * cos1 + b * sin1) + harmonic + c
+
+
+def _jacobian(tau, params, kappa=1.0):
+    """Central-difference Jacobian (n, 5) of :func:`_pendulum_model` and ``dx/dkappa`` (n,)."""
+    params = np.asarray(params, float)
+    columns = []
+    for k in range(5):
+        h = 1e-6 * max(abs(params[k]), 1e-3)
+        step = np.zeros(5)
+        step[k] = h
+        columns.append(
+            (_pendulum_model(tau, *(params + step)) - _pendulum_model(tau, *(params - step)))
+            / (2.0 * h)
+        )
+    h = 1e-4
+    d_kappa = (
+        _pendulum_model(tau, *params, kappa=kappa + h)
+        - _pendulum_model(tau, *params, kappa=kappa - h)
+    ) / (2.0 * h)
+    return np.column_stack(columns), d_kappa
 
 
 def _initial_frequency(t: np.ndarray, x: np.ndarray) -> tuple[float, float]:
@@ -96,11 +218,31 @@ def _initial_frequency(t: np.ndarray, x: np.ndarray) -> tuple[float, float]:
     return sigma, omega_d
 
 
-def fit_damped_sinusoid(t: np.ndarray, theta: np.ndarray) -> DampedSinusoidFit:
-    """Fit a damped sinusoid to a free response by nonlinear least squares.
+def _hac_meat(jac: np.ndarray, residuals: np.ndarray, lags: int) -> np.ndarray:
+    """``J^T Omega J`` with ``Omega`` Toeplitz of the residuals' autocovariance, Bartlett-tapered.
 
-    Unlike :func:`ar2_least_squares`, this output-error fit puts the noise
-    only on the measured side, so white sensor noise does not bias it.
+    The autocovariance is averaged over the whole record (stationary noise),
+    which, unlike the score products of the textbook Newey–West estimator,
+    is not biased low when the signal decays within a few lags' length.
+    """
+    n = len(residuals)
+    spectrum = np.fft.rfft(residuals, 2 * n)
+    autocovariance = np.fft.irfft(spectrum * np.conj(spectrum))[: lags + 1] / n
+    meat = autocovariance[0] * (jac.T @ jac)
+    for lag in range(1, min(lags, n - 1) + 1):
+        cross = jac[lag:].T @ jac[:-lag]
+        meat += (1.0 - lag / (lags + 1.0)) * autocovariance[lag] * (cross + cross.T)
+    return meat
+
+
+def fit_damped_sinusoid(t: np.ndarray, theta: np.ndarray) -> DampedSinusoidFit:
+    """Fit a pendulum's free response by nonlinear least squares (``curve_fit``).
+
+    The model (see :class:`DampedSinusoidFit`) is a damped sinusoid whose
+    frequency follows the pendulum's amplitude dependence, so large releases
+    do not bias ``omega_n``. Unlike :func:`ar2_least_squares`, this
+    output-error fit puts the noise only on the measured side, so sensor
+    noise does not bias it either.
 
     Parameters
     ----------
@@ -112,39 +254,66 @@ def fit_damped_sinusoid(t: np.ndarray, theta: np.ndarray) -> DampedSinusoidFit:
     Returns
     -------
     DampedSinusoidFit
+        Estimates with standard deviations that account for coloured
+        residuals (a filtered sensor, unmodelled drag).
     """
     t = np.asarray(t, dtype=float)
     x = np.asarray(theta, dtype=float)
     tau = t - t[0]
     sigma0, wd0 = _initial_frequency(t, x)
+    envelope = np.exp(-sigma0 * tau)
+    basis = np.column_stack(
+        [envelope * np.cos(wd0 * tau), envelope * np.sin(wd0 * tau), np.ones_like(tau)]
+    )
+    (a0, b0, c0), *_ = np.linalg.lstsq(basis, x, rcond=None)
 
-    def linear_part(sigma, wd):
-        envelope = np.exp(-sigma * tau)
-        basis = np.column_stack(
-            [envelope * np.cos(wd * tau), envelope * np.sin(wd * tau), np.ones_like(tau)]
-        )
-        coefficients, *_ = np.linalg.lstsq(basis, x, rcond=None)
-        return coefficients
+    def model(tau_, *p):
+        return _pendulum_model(tau_, *p)
 
-    a0, b0, c0 = linear_part(sigma0, wd0)
+    def jac(tau_, *p):
+        return _jacobian(tau_, p)[0]
 
-    def residuals(p):
-        return _damped_sinusoid(tau, *p) - x
-
-    solution = least_squares(residuals, [sigma0, wd0, a0, b0, c0], method="lm", x_scale="jac")
-    sigma, wd, a, b, c = solution.x
-    if wd < 0:
+    params, pcov = curve_fit(
+        model, tau, x, p0=[sigma0, wd0, a0, b0, c0], jac=jac, method="lm", maxfev=2000
+    )
+    sigma, wd, a, b, c = params
+    if wd < 0:  # the same curve with the phase reversed
         wd, b = -wd, -b
+        params = np.array([sigma, wd, a, b, c])
+        flip = np.diag([1.0, -1.0, 1.0, -1.0, 1.0])
+        pcov = flip @ pcov @ flip
+    jacobian, d_kappa = _jacobian(tau, params)
+    residuals = x - _pendulum_model(tau, *params)
     dof = max(1, len(x) - 5)
-    variance = float(solution.fun @ solution.fun) / dof
-    jac = solution.jac
-    covariance = np.linalg.pinv(jac.T @ jac) * variance
+    variance = float(residuals @ residuals) / dof
+    # curve_fit's pcov is (J^T J)^-1 s^2: right for white residuals only. The
+    # rig's IMU is a complementary filter (noise correlated over ~0.5 s) and
+    # drag makes the envelope non-exponential (structured residuals), so the
+    # sandwich (J^T J)^-1 J^T Omega J (J^T J)^-1, with Omega from the
+    # residuals' autocovariance (a HAC estimate, Newey–West weights), replaces
+    # it. scipy has no HAC option, hence this custom step; it starts from
+    # pcov, so with white residuals it is curve_fit's own covariance.
+    bread = pcov / variance
+    lags = max(1, min(len(x) // 10, int(round(HAC_WINDOW / (t[1] - t[0])))))
+    covariance = bread @ _hac_meat(jacobian, residuals, lags) @ bread
+    # The tapered autocovariances make the HAC estimate ~7 % low for white
+    # residuals (measured over 60 seeds); never claim less than pcov.
+    if np.trace(covariance[:2, :2] @ np.linalg.inv(pcov[:2, :2])) < 2.0:
+        covariance = pcov.copy()
+    # Model error: the frequency law is in the *true* swing amplitude, and a
+    # sensor's scale error (the complementary filter's gain at omega_d is off
+    # by ~1-2 %) rescales the measured one. A relative error delta in the
+    # coefficient of a^2 moves the estimates by -(J^T J)^-1 J^T (dx/dkappa) delta.
+    sensitivity = bread @ (jacobian.T @ d_kappa)
+    shift = AMPLITUDE_LAW_UNCERTAINTY * sensitivity
+    covariance = covariance + np.outer(shift, shift)
     wn = float(np.hypot(sigma, wd))
     zeta = float(sigma / wn)
     # Gradients of omega_n and zeta with respect to (sigma, omega_d).
     grad_wn = np.array([sigma / wn, wd / wn])
     grad_zeta = np.array([1 / wn - sigma**2 / wn**3, -sigma * wd / wn**3])
     cov2 = covariance[:2, :2]
+    white2 = pcov[:2, :2]
     return DampedSinusoidFit(
         natural_frequency=wn,
         damping_ratio=zeta,
@@ -157,4 +326,8 @@ def fit_damped_sinusoid(t: np.ndarray, theta: np.ndarray) -> DampedSinusoidFit:
         offset=float(c),
         residual_std=float(np.sqrt(variance)),
         t0=float(t[0]),
+        model=MODEL,
+        decay_rate_std=float(np.sqrt(cov2[0, 0])),
+        damped_frequency_std=float(np.sqrt(cov2[1, 1])),
+        white_natural_frequency_std=float(np.sqrt(grad_wn @ white2 @ grad_wn)),
     )
