@@ -2,51 +2,166 @@
 
 Commands
 --------
-``identify pendulum FILE.csv [--json]``
-    AR(2) least squares (the report's method) and the damped-sinusoid fit.
-``identify servo FILE.csv [FILE.csv ...] [--json]``
-    Free two-pole fit, critically damped fit with dead time, settling-time rule.
-``identify plant --servo FILE... --pendulum FILE --plant FILE... [--json]``
-    The gain ``K`` of the full plant from its step recordings.
-``check-data PATH...``
-    Validate recordings (files or folders of ``*.csv``).
+``identify pendulum FILE [--json]``
+    The pendulum from a free response: the damped-sinusoid fit (the book's
+    estimate) and the report's AR(2) least squares.
+``identify servo FILE [FILE ...] [--json]``
+    Per servo step: the free two-pole fit, the critically damped fit with
+    dead time and the settling-time rule; then their averages.
+``identify plant --pendulum FILE --servo FILE... --plant FILE... [--pendulum-model M] [--json]``
+    The gain ``K`` of the full plant from its step recordings, with the
+    book's estimator by default (``--pendulum-model refit``: the
+    damped-sinusoid pendulum with its damping refitted on the steps, as in
+    chapter 3). ``free-response`` keeps the free response's damping;
+    ``ar`` (or ``--ar``) uses the report's AR(2) poles.
+``identify rig FOLDER [--pendulum-model M] [--json]``
+    The whole chain of chapters 1-3 on a folder laid out like ``data/``
+    (:func:`~pendulab.servo_pendulum.identification.find_rig_files`).
+``check-data PATH... [--json]``
+    Validate recordings (files, or folders of ``*.csv``), each as the kind
+    its columns name.
 ``synthesize FOLDER``
     Regenerate the reference recordings from the truth model.
 
-Problems with input files are printed as one line, ``error: <file>: <problem>``,
-and the exit code is 2. Nothing prints a traceback for bad input.
+``--json`` prints one JSON object (the result's ``to_dict()``); ``--version``
+prints the package version.
+
+Exit codes: 0 for success; 2 for bad input, with one line
+``error: <file>: <problem>`` on standard error (argparse's usage errors also
+exit with 2); 1 for an internal error, reported in one line that asks for a
+bug report. Nothing prints a traceback. A result that is not finite (NaN or
+infinite, e.g. from absurd units) is bad input, never printed.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
+import warnings
 from pathlib import Path
 
-import numpy as np
+from scipy.optimize import OptimizeWarning
 
-from .data import RecordingError, find_step, load_recording, require_oscillation, sampling_summary
-from .servo_pendulum.identification import identify_pendulum, identify_plant, identify_servo
+from . import __version__
+from .data import (
+    RecordingError,
+    find_step,
+    load_recording,
+    require_oscillation,
+    require_response,
+    sampling_summary,
+)
+from .servo_pendulum.identification import (
+    RigIdentification,
+    find_rig_files,
+    identify_pendulum,
+    identify_plant,
+    identify_servo,
+)
 
-__all__ = ["main", "build_parser"]
+__all__ = ["main", "build_parser", "PENDULUM_MODELS"]
+
+#: ``--pendulum-model`` choices: which pendulum ``identify plant`` and ``identify rig`` use.
+PENDULUM_MODELS = {
+    "refit": "damped-sinusoid fit, damping refitted on the steps",
+    "free-response": "damped-sinusoid fit",
+    "ar": "AR(2)",
+}
+
+BUG_REPORT = "please report this as a bug, with the command line that caused it"
 
 
+class BadInputError(Exception):
+    """Bad input found by the command line itself (printed as ``error: <message>``)."""
+
+
+# --------------------------------------------------------------------------- helpers
 def _format_pole(p: complex) -> str:
     return f"{p.real:.4f} {'+' if p.imag >= 0 else '-'} {abs(p.imag):.4f}j"
 
 
+def _not_finite(value, path: str = "") -> str | None:
+    """The first field of a ``to_dict()`` tree that is NaN or infinite, or ``None``."""
+    if isinstance(value, dict):
+        items = value.items()
+    elif isinstance(value, list | tuple):
+        items = enumerate(value)
+    else:
+        if isinstance(value, int | float) and not math.isfinite(value):
+            return path or "result"
+        return None
+    for key, item in items:
+        found = _not_finite(item, f"{path}[{key}]" if isinstance(key, int) else f"{path}.{key}")
+        if found:
+            return found.lstrip(".")
+    return None
+
+
+def _require_finite(result, files) -> dict:
+    """``result.to_dict()``, after checking that every number in it is finite."""
+    summary = result.to_dict()
+    field = _not_finite(summary)
+    if field is not None:
+        names = ", ".join(str(f) for f in files) or "input"
+        raise BadInputError(
+            f"{names}: numerical failure ({field} is not finite); "
+            "check the recordings' units and contents"
+        )
+    return summary
+
+
+def _print_json(summary: dict) -> None:
+    print(json.dumps(summary, indent=2, allow_nan=False))
+
+
+def _pendulum_parameters(pendulum, model: str) -> tuple[float, float]:
+    if model == "ar":
+        return pendulum.ar_natural_frequency_and_damping
+    return pendulum.natural_frequency, pendulum.damping_ratio
+
+
+def _identify_plant(pendulum, servo, plant_files, model: str):
+    """``identify_plant`` with the pendulum model ``model`` (see ``PENDULUM_MODELS``)."""
+    model = model or "refit"
+    natural_frequency, damping_ratio = _pendulum_parameters(pendulum, model)
+    return identify_plant(
+        [load_recording(f, "plant") for f in plant_files],
+        servo.gain,
+        servo.pole,
+        natural_frequency,
+        damping_ratio,
+        fit_pendulum_damping=model == "refit",
+        pendulum_source=PENDULUM_MODELS[model],
+    )
+
+
+def _print_plant(result, indent: str = "") -> None:
+    print(
+        f"{indent}full plant: K = {result.plant_gain:.4f}, K gamma = {result.numerator_gain:.3f}"
+    )
+    print(
+        f"{indent}  pendulum model: {result.pendulum_source} (omega_n = "
+        f"{result.natural_frequency:.4f} rad/s, zeta = {result.damping_ratio:.5f})"
+    )
+    for s in result.steps:
+        print(f"{indent}  {s.source}: best dead time {s.delay:.4f} s, own K {s.gain:.4f}")
+
+
+# --------------------------------------------------------------------------- commands
 def _pendulum(args) -> int:
     result = identify_pendulum(load_recording(args.file, "pendulum"))
+    summary = _require_finite(result, [args.file])
     if args.json:
-        print(json.dumps(result.to_dict(), indent=2))
+        _print_json(summary)
         return 0
     c1, c2 = result.ar_coefficients
     fit = result.fit
     print(f"pendulum free response: {result.source} (Ts = {result.sample_time:g} s)")
     print(
-        f"  natural frequency  {fit.natural_frequency:.4f} +/- {fit.natural_frequency_std:.4f} rad/s"
-        "   (damped-sinusoid fit)"
+        f"  natural frequency  {fit.natural_frequency:.4f} +/- "
+        f"{fit.natural_frequency_std:.4f} rad/s   (damped-sinusoid fit)"
     )
     print(f"  damping ratio      {fit.damping_ratio:.5f} +/- {fit.damping_ratio_std:.5f}")
     print(f"  continuous poles   {_format_pole(fit.poles[0])}, {_format_pole(fit.poles[1])} rad/s")
@@ -61,26 +176,29 @@ def _pendulum(args) -> int:
 
 def _servo(args) -> int:
     result = identify_servo([load_recording(f, "servo") for f in args.files])
+    summary = _require_finite(result, args.files)
     if args.json:
-        print(json.dumps(result.to_dict(), indent=2))
+        _print_json(summary)
         return 0
     print(f"servo: {len(result.steps)} step recording(s)")
     for s in result.steps:
         print(f"  {s.source}: u step {s.step.amplitude:+.4f} rad at {s.step.time:g} s")
         print(
-            f"    critically damped fit  p = {s.critical.pole:.4f} rad/s, gamma = {s.critical.gain:.3f}, "
-            f"DC gain = {s.critical.dc_gain:.4f}, dead time = {s.critical.delay:.4f} s"
+            f"    critically damped fit  p = {s.critical.pole:.4f} rad/s, "
+            f"gamma = {s.critical.gain:.3f}, DC gain = {s.critical.dc_gain:.4f}, "
+            f"dead time = {s.critical.delay:.4f} s"
         )
         print(
             f"    free two-pole fit      poles {_format_pole(s.free.poles[0])}, "
             f"overshoot {s.free.overshoot:.2f} %"
         )
         print(
-            f"    settling-time rule     t_s = {s.settling.settling_time:.3f} s -> p = -4/t_s = "
-            f"{s.settling.pole:.3f} rad/s"
+            f"    settling-time rule     t_s = {s.settling.settling_time:.3f} s -> "
+            f"p = -4/t_s = {s.settling.pole:.3f} rad/s"
         )
     print(
-        f"  average: p = {result.pole:.4f} rad/s, gamma = {result.gain:.3f}, DC gain = {result.dc_gain:.4f}"
+        f"  average: p = {result.pole:.4f} rad/s, gamma = {result.gain:.3f}, "
+        f"DC gain = {result.dc_gain:.4f}"
     )
     print(f"  worst dead time: {result.delay:.4f} s")
     return 0
@@ -89,28 +207,38 @@ def _servo(args) -> int:
 def _plant(args) -> int:
     pendulum = identify_pendulum(load_recording(args.pendulum, "pendulum"))
     servo = identify_servo([load_recording(f, "servo") for f in args.servo])
-    wn, zeta = (
-        pendulum.ar_natural_frequency_and_damping
-        if args.ar
-        else (pendulum.natural_frequency, pendulum.damping_ratio)
-    )
-    result = identify_plant(
-        [load_recording(f, "plant") for f in args.plant], servo.gain, servo.pole, wn, zeta
-    )
-    a1, a0 = result.pendulum_a1, result.pendulum_a0
-    summary = {
-        "plant_gain": result.plant_gain,
-        "numerator_gain": result.numerator_gain,
-        "servo": {"pole": servo.pole, "gain": servo.gain},
-        "pendulum": {"a1": a1, "a0": a0, "source": "AR(2)" if args.ar else "damped-sinusoid fit"},
-        "per_step": [{"source": s.source, "delay": s.delay, "gain": s.gain} for s in result.steps],
-    }
+    result = _identify_plant(pendulum, servo, args.plant, args.pendulum_model)
+    summary = _require_finite(result, [args.pendulum, *args.servo, *args.plant])
     if args.json:
-        print(json.dumps(summary, indent=2))
+        _print_json(summary)
         return 0
-    print(f"full plant: K = {result.plant_gain:.4f}, K gamma = {result.numerator_gain:.3f}")
-    for s in result.steps:
-        print(f"  {s.source}: best dead time {s.delay:.4f} s, own K {s.gain:.4f}")
+    _print_plant(result)
+    return 0
+
+
+def _rig(args) -> int:
+    files = find_rig_files(args.folder)
+    pendulum = identify_pendulum(load_recording(files.pendulum, "pendulum"))
+    servo = identify_servo([load_recording(p, "servo") for p in files.servo])
+    plant = _identify_plant(pendulum, servo, files.plant, args.pendulum_model)
+    result = RigIdentification(pendulum, servo, plant)
+    summary = _require_finite(result, [args.folder])
+    if args.json:
+        _print_json(summary)
+        return 0
+    print(
+        f"rig: {args.folder} ({files.pendulum.name}, {len(files.servo)} servo step(s), "
+        f"{len(files.plant)} full-plant step(s))"
+    )
+    print(
+        f"  pendulum: omega_n = {pendulum.natural_frequency:.4f} rad/s, "
+        f"zeta = {pendulum.damping_ratio:.5f} (damped-sinusoid fit of {pendulum.source})"
+    )
+    print(
+        f"  servo: p = {servo.pole:.4f} rad/s, gamma = {servo.gain:.3f}, "
+        f"DC gain = {servo.dc_gain:.4f}, worst dead time {servo.delay:.4f} s"
+    )
+    _print_plant(plant, indent="  ")
     return 0
 
 
@@ -121,97 +249,236 @@ def _csv_files(paths: list[str]) -> list[Path]:
     return files
 
 
+def _check_one(path: Path):
+    """Load ``path`` as the kind its columns name and run that kind's checks."""
+    recording = load_recording(path)
+    if recording.kind in ("servo", "plant"):
+        step = find_step(recording, "u")
+        require_response(recording, "phi" if recording.kind == "servo" else "theta", step)
+    elif recording.kind == "pendulum":
+        require_oscillation(recording, "theta")
+    return recording
+
+
 def _check(args) -> int:
     files = _csv_files(args.paths)
     if not files:
-        raise RecordingError(f"{' '.join(args.paths)}: no CSV files found")
-    failures = 0
+        raise BadInputError(f"{' '.join(args.paths)}: no CSV files found")
+    rows = []
     for path in files:
+        row = {"path": str(path), "ok": True, "kind": None, "samples": None}
+        row.update({"sample_time": None, "error": None})
         try:
-            recording = load_recording(path)
-            if recording.kind in ("servo", "plant"):
-                find_step(recording, "u")
-            elif recording.kind == "pendulum":
-                require_oscillation(recording, "theta")
-            print(f"ok    {sampling_summary(recording)}")
+            recording = _check_one(path)
         except RecordingError as error:
-            failures += 1
-            print(f"error: {error}", file=sys.stderr)
-    return 2 if failures else 0
+            row.update(ok=False, error=str(error))
+            if not args.json:
+                print(f"error: {error}", file=sys.stderr)
+        else:
+            row.update(
+                kind=recording.kind, samples=len(recording), sample_time=recording.sample_time
+            )
+            if not args.json:
+                print(f"ok    {sampling_summary(recording)}")
+        rows.append(row)
+    ok = all(row["ok"] for row in rows)
+    if args.json:
+        _print_json({"ok": ok, "files": rows})
+    return 0 if ok else 2
 
 
 def _synthesize(args) -> int:
     from .servo_pendulum.experiments import write_reference_data
 
-    for path in write_reference_data(args.folder):
+    try:
+        written = write_reference_data(args.folder)
+    except OSError as error:  # a file in the way (NotADirectoryError), no permission, disk full
+        reason = error.strerror or str(error).removeprefix(f"{args.folder}: ")
+        raise BadInputError(
+            f"{args.folder}: cannot write the recordings there ({reason})"
+        ) from None
+    for path in written:
         print(f"wrote {path}")
     return 0
 
 
-def build_parser() -> argparse.ArgumentParser:
-    """The argument parser (exposed for documentation and tests)."""
-    parser = argparse.ArgumentParser(
-        prog="python -m pendulab", description=__doc__.split("\n\n")[0]
-    )
-    commands = parser.add_subparsers(dest="command", required=True)
+# --------------------------------------------------------------------------- parser
+DESCRIPTION = (
+    "Re-compute the servo-pendulum identification from CSV recordings: the pendulum, "
+    "the servo, the full plant's gain K, or the whole rig; validate recordings; "
+    "regenerate the reference data. Exit codes: 0 success, 2 bad input, "
+    "1 internal error (a bug)."
+)
 
-    identify = commands.add_parser("identify", help="identify a part of the plant from recordings")
-    parts = identify.add_subparsers(dest="part", required=True)
-    pendulum = parts.add_parser("pendulum", help="pendulum from a free response (t, theta)")
-    pendulum.add_argument("file")
-    pendulum.add_argument("--json", action="store_true", help="print one JSON object")
-    pendulum.set_defaults(handler=_pendulum)
-    servo = parts.add_parser("servo", help="servo from step responses (t, u, phi)")
-    servo.add_argument("files", nargs="+")
-    servo.add_argument("--json", action="store_true", help="print one JSON object")
-    servo.set_defaults(handler=_servo)
-    plant = parts.add_parser("plant", help="full-plant gain K from step responses (t, u, theta)")
-    plant.add_argument("--pendulum", required=True, help="free response (t, theta)")
-    plant.add_argument("--servo", nargs="+", required=True, help="servo steps (t, u, phi)")
-    plant.add_argument("--plant", nargs="+", required=True, help="full-plant steps (t, u, theta)")
-    plant.add_argument(
-        "--ar", action="store_true", help="use the AR(2) pendulum poles, as the report does"
+
+def _add_pendulum_model(parser: argparse.ArgumentParser) -> None:
+    group = parser.add_mutually_exclusive_group()
+    group.add_argument(
+        "--pendulum-model",
+        choices=list(PENDULUM_MODELS),
+        default=None,  # "refit"; None lets argparse see "--ar --pendulum-model refit" as a clash
+        help="the pendulum in the full-plant model: 'refit' (default, as the book's chapter 3: "
+        "damped-sinusoid fit of the free response, damping refitted on the steps), "
+        "'free-response' (the damped-sinusoid fit as it is), or 'ar' (the report's AR(2) poles)",
     )
-    plant.add_argument("--json", action="store_true", help="print one JSON object")
+    group.add_argument(
+        "--ar",
+        dest="pendulum_model",
+        action="store_const",
+        const="ar",
+        help="the same as --pendulum-model ar (the report's method)",
+    )
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser (exposed for documentation and tests).
+
+    Returns
+    -------
+    argparse.ArgumentParser
+        The parser of ``python -m pendulab``.
+    """
+    parser = argparse.ArgumentParser(prog="python -m pendulab", description=DESCRIPTION)
+    parser.add_argument("--version", action="version", version=f"pendulab {__version__}")
+    commands = parser.add_subparsers(
+        dest="command", required=True, metavar="COMMAND", help="what to do"
+    )
+
+    identify = commands.add_parser(
+        "identify",
+        help="identify a part of the rig from recordings",
+        description="Identify the pendulum, the servo, the full plant or the whole rig.",
+    )
+    parts = identify.add_subparsers(
+        dest="part", required=True, metavar="PART", help="what to identify"
+    )
+    json_help = "print one JSON object instead of text"
+
+    pendulum = parts.add_parser(
+        "pendulum",
+        help="pendulum from a free response (t, theta)",
+        description="Natural frequency and damping ratio of the pendulum from a free response: "
+        "the damped-sinusoid fit and the report's AR(2) least squares.",
+    )
+    pendulum.add_argument("file", metavar="FILE", help="free response CSV (columns t, theta)")
+    pendulum.add_argument("--json", action="store_true", help=json_help)
+    pendulum.set_defaults(handler=_pendulum)
+
+    servo = parts.add_parser(
+        "servo",
+        help="servo from step responses (t, u, phi)",
+        description="Critically damped servo model with dead time, the free two-pole fit and "
+        "the settling-time rule, per step and averaged.",
+    )
+    servo.add_argument(
+        "files", nargs="+", metavar="FILE", help="servo step CSV files (columns t, u, phi)"
+    )
+    servo.add_argument("--json", action="store_true", help=json_help)
+    servo.set_defaults(handler=_servo)
+
+    plant = parts.add_parser(
+        "plant",
+        help="full-plant gain K from step responses (t, u, theta)",
+        description="The gain K of the full plant by regression on its step recordings, with "
+        "the servo and pendulum identified from their own recordings.",
+    )
+    plant.add_argument(
+        "--pendulum", required=True, metavar="FILE", help="free response (t, theta)"
+    )
+    plant.add_argument(
+        "--servo", nargs="+", required=True, metavar="FILE", help="servo steps (t, u, phi)"
+    )
+    plant.add_argument(
+        "--plant", nargs="+", required=True, metavar="FILE", help="full-plant steps (t, u, theta)"
+    )
+    _add_pendulum_model(plant)
+    plant.add_argument("--json", action="store_true", help=json_help)
     plant.set_defaults(handler=_plant)
 
-    check = commands.add_parser("check-data", help="validate recordings")
-    check.add_argument("paths", nargs="+", help="CSV files or folders")
+    rig = parts.add_parser(
+        "rig",
+        help="pendulum, servo and full plant from one folder",
+        description="The whole identification chain of chapters 1-3 on a folder holding "
+        "pendulum_free_response.csv, servo_step_*.csv and plant_step_*.csv.",
+    )
+    rig.add_argument("folder", metavar="FOLDER", help="folder of recordings laid out like data/")
+    _add_pendulum_model(rig)
+    rig.add_argument("--json", action="store_true", help=json_help)
+    rig.set_defaults(handler=_rig)
+
+    check = commands.add_parser(
+        "check-data",
+        help="validate recordings",
+        description="Validate recordings, each as the kind its columns name, and print one "
+        "line per file. Exit code 2 if any file fails.",
+    )
+    check.add_argument("paths", nargs="+", metavar="PATH", help="CSV files or folders of them")
+    check.add_argument(
+        "--json",
+        action="store_true",
+        help="print one JSON object with a row per file (path, ok, kind, samples, sample_time, "
+        "error)",
+    )
     check.set_defaults(handler=_check)
 
-    synth = commands.add_parser("synthesize", help="regenerate the reference recordings")
-    synth.add_argument("folder")
+    synth = commands.add_parser(
+        "synthesize",
+        help="regenerate the reference recordings",
+        description="Regenerate the reference recordings from the truth model.",
+    )
+    synth.add_argument(
+        "folder", metavar="FOLDER", help="folder to write into (created if missing)"
+    )
     synth.set_defaults(handler=_synthesize)
     return parser
 
 
+def _input_files(args) -> list:
+    files = []
+    for name in ("file", "pendulum", "folder"):
+        if getattr(args, name, None):
+            files.append(getattr(args, name))
+    for name in ("files", "servo", "plant", "paths"):
+        files.extend(getattr(args, name, None) or [])
+    return files
+
+
 def main(argv: list[str] | None = None) -> int:
-    """Run the command line; returns the exit code (2 for bad input)."""
+    """Run the command line.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        The arguments after ``python -m pendulab``; default ``sys.argv[1:]``.
+
+    Returns
+    -------
+    int
+        The exit code: 0 for success, 2 for bad input, 1 for an internal error.
+    """
     args = build_parser().parse_args(argv)
     try:
-        with np.errstate(divide="raise", invalid="raise", over="raise"):
+        with warnings.catch_warnings():
+            # Floating-point warnings from the fits would print several lines; a result that
+            # is not finite is refused by _require_finite instead.
+            warnings.simplefilter("ignore", RuntimeWarning)
+            warnings.simplefilter("ignore", OptimizeWarning)
             return args.handler(args)
-    except RecordingError as error:
+    except (RecordingError, BadInputError) as error:
         print(f"error: {error}", file=sys.stderr)
         return 2
     except BrokenPipeError:
         # The reader went away (e.g. `| head`): not an error of ours.
         sys.stdout = None
         return 0
-    except FloatingPointError as error:
-        files = [str(f) for f in _input_files(args)]
+    except KeyboardInterrupt:
+        print("error: interrupted", file=sys.stderr)
+        return 130
+    except Exception as error:  # noqa: BLE001 - the last resort: one line, never a traceback
+        files = ", ".join(str(f) for f in _input_files(args)) or "no input files"
+        message = " ".join(str(error).split()) or "no message"
         print(
-            f"error: {', '.join(files) or 'input'}: numerical failure ({error}); check the recordings",
+            f"error: internal error ({type(error).__name__}: {message}) on {files}; {BUG_REPORT}",
             file=sys.stderr,
         )
-        return 2
-
-
-def _input_files(args) -> list:
-    files = []
-    for name in ("file", "pendulum"):
-        if getattr(args, name, None):
-            files.append(getattr(args, name))
-    for name in ("files", "servo", "plant", "paths"):
-        files.extend(getattr(args, name, None) or [])
-    return files
+        return 1

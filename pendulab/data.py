@@ -1,7 +1,7 @@
 """Load and validate recordings.
 
 A *recording* is a CSV file with a header row and one row per sample.
-Three kinds are used by the book (see ``data/README.md``):
+Four kinds are used by the book (see ``data/README.md``):
 
 ========== ====================== ==========================================
 kind       columns                meaning
@@ -11,6 +11,13 @@ servo      ``t, u, phi``          servo step: command and arm angle (s, rad)
 plant      ``t, u, theta``        full-plant step: command and pendulum angle
 loop       ``t, r, u, theta``     closed loop: reference, command, angle
 ========== ====================== ==========================================
+
+Columns alone do not tell every kind apart (a closed-loop recording has all
+the columns of a full-plant step), so loading a recording *as* a kind also
+refuses a file whose columns or content identify another kind
+(:class:`WrongKindError`): a reference ``r`` marks a closed loop, a command
+``u`` a driven (not free) pendulum, a command that is not one step a closed
+loop, and a pendulum angle that starts at rest a step or tap response.
 
 Every check raises a subclass of :class:`RecordingError` whose message is a
 single line naming the file and what is wrong, so that the command-line
@@ -45,6 +52,9 @@ __all__ = [
     "TooFewSamplesError",
     "NoStepError",
     "NoOscillationError",
+    "WrongKindError",
+    "NotAStepError",
+    "KIND_NAMES",
     "StepEvent",
     "load_recording",
     "guess_kind",
@@ -52,6 +62,8 @@ __all__ = [
     "require_response",
     "require_samples",
     "require_oscillation",
+    "sampling_summary",
+    "write_csv",
 ]
 
 #: Required columns of each kind of recording.
@@ -61,6 +73,21 @@ COLUMNS: dict[str, tuple[str, ...]] = {
     "plant": ("t", "u", "theta"),
     "loop": ("t", "r", "u", "theta"),
 }
+
+#: What each kind of recording is, in words (for messages).
+KIND_NAMES: dict[str, str] = {
+    "pendulum": "pendulum free response",
+    "servo": "servo step",
+    "plant": "full-plant step",
+    "loop": "closed-loop recording",
+}
+
+#: A step command holds its levels within this fraction of the step's size.
+STEP_LEVEL_TOLERANCE = 0.05
+
+#: A free response starts displaced: over its first 5 % of samples it must reach at least this
+#: fraction of its largest swing from the median.
+FREE_RESPONSE_START_FRACTION = 0.1
 
 #: Relative tolerance on the sampling interval before sampling counts as non-uniform.
 SAMPLING_TOLERANCE = 0.01
@@ -118,6 +145,14 @@ class NoResponseError(RecordingError):
     """The output does not respond to the step in ``u``."""
 
 
+class WrongKindError(RecordingError):
+    """The recording is of another kind than the one asked for (by its columns or content)."""
+
+
+class NotAStepError(NoStepError, WrongKindError):
+    """The command ``u`` jumps but is not one step (e.g. a closed-loop command)."""
+
+
 @dataclass(frozen=True)
 class Recording:
     """A validated recording.
@@ -131,7 +166,7 @@ class Recording:
     sample_time : float
         The uniform sampling interval (s).
     kind : str or None
-        ``"pendulum"``, ``"servo"``, ``"plant"`` or ``None`` if not known.
+        ``"pendulum"``, ``"servo"``, ``"plant"``, ``"loop"`` or ``None`` if not known.
     """
 
     source: str
@@ -159,12 +194,38 @@ class Recording:
     def from_arrays(
         cls, source: str = "<arrays>", kind: str | None = None, **columns: np.ndarray
     ) -> Recording:
-        """Build and validate a recording from arrays, e.g. ``t=..., theta=...``."""
+        """Build and validate a recording from arrays, e.g. ``t=..., theta=...``.
+
+        Parameters
+        ----------
+        source : str
+            A label used in messages in place of a file name.
+        kind : {"pendulum", "servo", "plant", "loop"}, optional
+            As for :func:`load_recording`.
+        **columns : array_like
+            One 1-D array per column: ``t`` (s) and the signals (rad).
+
+        Returns
+        -------
+        Recording
+            The validated recording.
+
+        Raises
+        ------
+        RecordingError
+            As :func:`load_recording` does.
+        """
         frame = pd.DataFrame({k: np.asarray(v, dtype=float) for k, v in columns.items()})
         return _validate_frame(frame, source, kind, line_numbers=None)
 
     def to_csv(self, path: str | Path) -> None:
-        """Write the recording as CSV with a fixed float format (byte-reproducible)."""
+        """Write the recording as CSV with a fixed float format (byte-reproducible).
+
+        Parameters
+        ----------
+        path : str or pathlib.Path
+            The file to write.
+        """
         write_csv(self.frame, path)
 
 
@@ -194,12 +255,32 @@ class StepEvent:
 
 
 def write_csv(frame: pd.DataFrame, path: str | Path) -> None:
-    """Write a frame as CSV with 8 significant decimals and Unix line endings."""
+    """Write a frame as CSV with 8 significant decimals and Unix line endings.
+
+    Parameters
+    ----------
+    frame : pandas.DataFrame
+        One column per signal (s, rad).
+    path : str or pathlib.Path
+        The file to write.
+    """
     frame.to_csv(path, index=False, float_format="%.8g", lineterminator="\n")
 
 
 def guess_kind(columns) -> str | None:
-    """Return the kind whose columns are all present, most specific first."""
+    """Return the kind whose columns are all present, most specific first.
+
+    Parameters
+    ----------
+    columns : iterable of str
+        Column names.
+
+    Returns
+    -------
+    str or None
+        ``"servo"``, ``"loop"``, ``"plant"`` or ``"pendulum"``, or ``None`` if
+        no kind's columns are all present.
+    """
     names = set(columns)
     for kind in ("servo", "loop", "plant", "pendulum"):
         if set(COLUMNS[kind]) <= names:
@@ -213,14 +294,17 @@ def load_recording(path: str | Path, kind: str | None = None) -> Recording:
     Parameters
     ----------
     path : str or pathlib.Path
-        CSV file (UTF-8) with a header row.
-    kind : {"pendulum", "servo", "plant"}, optional
-        Which columns are required. If omitted, the kind is guessed from
-        the header; a header that matches no kind is an error.
+        CSV file (UTF-8) with a header row; time in s, angles in rad.
+    kind : {"pendulum", "servo", "plant", "loop"}, optional
+        Which kind of recording is expected. Its columns are required, and a
+        file whose columns or content identify another kind is refused
+        (:class:`WrongKindError`). If omitted, the kind is guessed from the
+        header; a header that matches no kind is an error.
 
     Returns
     -------
     Recording
+        The validated recording, with its ``kind`` set.
 
     Raises
     ------
@@ -276,7 +360,7 @@ def load_recording(path: str | Path, kind: str | None = None) -> Recording:
 def _validate_frame(
     frame: pd.DataFrame, source: str, kind: str | None, line_numbers: np.ndarray | None
 ) -> Recording:
-    """Check columns, numbers and the time axis; return a :class:`Recording`."""
+    """Check columns, numbers, the time axis and the kind; return a :class:`Recording`."""
     if kind is None:
         kind = guess_kind(frame.columns)
         if kind is None:
@@ -286,6 +370,8 @@ def _validate_frame(
                 COLUMNS, key=lambda k: (sum(c in lower for c in COLUMNS[k]), -len(COLUMNS[k]))
             )
             _check_columns(frame, COLUMNS[closest], source, closest)
+    else:
+        _check_kind_columns(list(frame.columns), kind, source)
     required = COLUMNS[kind]
     _check_columns(frame, required, source, kind)
 
@@ -308,7 +394,8 @@ def _validate_frame(
             if bad.any():
                 i = int(np.flatnonzero(bad)[0])
                 raise NonNumericError(
-                    f"{source}: {where(i)}, column '{column}': {stripped.iloc[i]!r} is not a number"
+                    f"{source}: {where(i)}, column '{column}': "
+                    f"{stripped.iloc[i]!r} is not a number"
                 )
             values = values.to_numpy(dtype=float)
         else:
@@ -322,7 +409,92 @@ def _validate_frame(
         numeric[column] = values
     frame = pd.DataFrame(numeric)
     sample_time = _check_time(frame["t"].to_numpy(), source, where)
-    return Recording(source=source, frame=frame, sample_time=sample_time, kind=kind)
+    recording = Recording(source=source, frame=frame, sample_time=sample_time, kind=kind)
+    _check_kind_content(recording)
+    return recording
+
+
+def _columns_phrase(names) -> str:
+    return f"columns {', '.join(names) or 'none'}"
+
+
+def _check_kind_columns(names: list[str], kind: str, source: str) -> None:
+    """Refuse a header that identifies another kind than ``kind`` (:class:`WrongKindError`)."""
+    wanted = KIND_NAMES[kind]
+    if kind != "loop" and "r" in names:
+        raise WrongKindError(
+            f"{source}: a closed-loop recording ({_columns_phrase(names)}), not a {wanted}: "
+            "column 'r' is the loop's reference"
+        )
+    if kind == "pendulum" and "u" in names:
+        other = guess_kind(names)
+        what = KIND_NAMES[other] if other not in (None, "pendulum") else "step recording"
+        raise WrongKindError(
+            f"{source}: a {what} ({_columns_phrase(names)}), not a {wanted}: "
+            "column 'u' is a command, so the pendulum was driven, not released"
+        )
+    lower = {name.lower() for name in names}
+    # Misspelled columns (a case-insensitive match) are reported by _check_columns instead.
+    missing = [c for c in COLUMNS[kind] if c not in names and c.lower() not in lower]
+    other = guess_kind(names)
+    if missing and other is not None and other != kind:
+        listed = ", ".join(f"'{c}'" for c in missing)
+        raise WrongKindError(
+            f"{source}: a {KIND_NAMES[other]} ({_columns_phrase(names)}), not a {wanted}: "
+            f"no column{'s' if len(missing) > 1 else ''} {listed}"
+        )
+
+
+def _check_kind_content(recording: Recording) -> None:
+    """Refuse content that identifies another kind than the recording's own."""
+    kind = recording.kind
+    if kind in ("servo", "plant"):
+        try:
+            step = find_step(recording, "u")
+        except NotAStepError as error:
+            raise NotAStepError(f"{error}; so not a {KIND_NAMES[kind]}") from None
+        except NoStepError:
+            return  # no step at all: reported by the methods that need one
+        _check_step_output(recording, kind, step)
+    elif kind == "pendulum":
+        theta = recording["theta"]
+        swing = np.abs(theta - np.median(theta))
+        largest = float(swing.max())
+        start = float(swing[: max(3, len(theta) // 20)].max())
+        if largest > 0 and start < FREE_RESPONSE_START_FRACTION * largest:
+            raise WrongKindError(
+                f"{recording.source}: column 'theta' starts at rest (within {start:.3g} rad of "
+                f"its median over the first 5 % of samples, then swings by {largest:.3g} rad): "
+                f"a response to a step or a tap, not a {KIND_NAMES[kind]}, which starts displaced"
+            )
+
+
+def _check_step_output(recording: Recording, kind: str, step: StepEvent) -> None:
+    """A servo arm settles at a new angle after a step; a hanging pendulum swings back to rest."""
+    column = "phi" if kind == "servo" else "theta"
+    y = recording[column]
+    before = y[: step.index]
+    rest = float(np.mean(before))
+    noise = float(np.std(before))
+    change = np.abs(y[step.index :] - rest)
+    largest = float(change.max())
+    if largest <= max(6.0 * noise, 1e-6):
+        return  # no response: reported by require_response
+    # The last 10 % of the samples (after the step).
+    tail = y[max(step.index, len(y) - max(3, len(y) // 10)) :]
+    settled = abs(float(np.mean(tail)) - rest)
+    if kind == "servo" and settled < 0.5 * largest:
+        raise WrongKindError(
+            f"{recording.source}: column 'phi' swings by up to {largest:.3g} rad after the step "
+            f"in 'u' but ends within {settled:.3g} rad of its rest value: a pendulum angle "
+            "(a full-plant step), not a servo step, whose arm settles at a new angle"
+        )
+    if kind == "plant" and settled > 0.5 * largest and float(np.std(tail)) < 0.1 * settled:
+        raise WrongKindError(
+            f"{recording.source}: column 'theta' settles {settled:.3g} rad away from its rest "
+            "value after the step in 'u': an arm angle (a servo step), not a full-plant step, "
+            "whose pendulum swings back to rest"
+        )
 
 
 def _check_columns(frame: pd.DataFrame, required, source: str, kind: str | None) -> None:
@@ -367,7 +539,22 @@ def _check_time(t: np.ndarray, source: str, where) -> float:
 
 
 def require_samples(recording: Recording, minimum: int, method: str) -> None:
-    """Raise :class:`TooFewSamplesError` if ``recording`` has fewer than ``minimum`` rows."""
+    """Raise :class:`TooFewSamplesError` if ``recording`` has fewer than ``minimum`` rows.
+
+    Parameters
+    ----------
+    recording : Recording
+        The recording.
+    minimum : int
+        Samples the method needs.
+    method : str
+        The method's name, for the message.
+
+    Raises
+    ------
+    TooFewSamplesError
+        If the recording is shorter.
+    """
     if len(recording) < minimum:
         raise TooFewSamplesError(
             f"{recording.source}: {len(recording)} samples; {method} needs at least {minimum}"
@@ -379,36 +566,60 @@ def find_step(recording: Recording, column: str = "u") -> StepEvent:
 
     The step is the first sample whose distance from the initial level exceeds
     half of the largest distance. The initial and final levels are the medians
-    of the samples before and after it.
+    of the samples before and after it. A step holds one level before it and
+    one after it: apart from one transition sample on either side, the command
+    must stay within ``STEP_LEVEL_TOLERANCE`` (5 %) of the step's size of these
+    levels. A closed-loop command, which varies continuously, is not a step.
+
+    Parameters
+    ----------
+    recording : Recording
+        The recording.
+    column : str
+        The command column (rad).
+
+    Returns
+    -------
+    StepEvent
+        Where the step is (s) and its levels (rad).
 
     Raises
     ------
     NoStepError
-        If the column is constant (within 1e-9 rad) or starts at its new level.
+        If the column is constant (within 1e-9 rad) or starts at its new level,
+        or the step is at the last sample.
+    NotAStepError
+        If the column jumps but does not hold a level before and after the
+        jump (a subclass of both :class:`NoStepError` and :class:`WrongKindError`).
     """
     u = recording[column]
     deviation = np.abs(u - u[0])
     largest = float(deviation.max())
+    where = f"{recording.source}: column '{column}'"
     if largest <= 1e-9 * max(1.0, abs(float(u[0]))):
-        raise NoStepError(
-            f"{recording.source}: column '{column}': no step found (the command is constant at {u[0]:g})"
-        )
+        raise NoStepError(f"{where}: no step found (the command is constant at {u[0]:g})")
     index = int(np.argmax(deviation > 0.5 * largest))
     if index < 2:
         raise NoStepError(
-            f"{recording.source}: column '{column}': no step found (the command changes at the first samples; "
+            f"{where}: no step found (the command changes at the first samples; "
             "record some time before the step)"
         )
     if len(u) - index < 2:
-        raise NoStepError(
-            f"{recording.source}: column '{column}': the step is at the last sample; nothing recorded after it"
+        raise NoStepError(f"{where}: the step is at the last sample; nothing recorded after it")
+    initial = float(np.median(u[:index]))
+    final = float(np.median(u[index:]))
+    jump = float(u[index]) - initial
+    tolerance = STEP_LEVEL_TOLERANCE * abs(final - initial) + 1e-9 * max(1.0, abs(initial))
+    before = float(np.max(np.abs(u[: index - 1] - initial)))
+    after = float(np.max(np.abs(u[index + 1 :] - final), initial=0.0))
+    if before > tolerance or after > tolerance:
+        side, spread = ("before", before) if before > tolerance else ("after", after)
+        raise NotAStepError(
+            f"{where}: not a single step (it jumps by {jump:+.3g} rad at "
+            f"{recording.t[index]:g} s but varies by up to {spread:.3g} rad {side} the jump, "
+            f"where a step holds one level; a closed-loop command?)"
         )
-    return StepEvent(
-        time=float(recording.t[index]),
-        index=index,
-        initial=float(np.median(u[:index])),
-        final=float(np.median(u[index:])),
-    )
+    return StepEvent(time=float(recording.t[index]), index=index, initial=initial, final=final)
 
 
 def require_oscillation(
@@ -421,32 +632,66 @@ def require_oscillation(
 
     It must cross its rest value at least ``minimum_crossings`` times, at
     regular intervals: the coefficient of variation of the first ten
-    intervals between crossings must not exceed ``maximum_irregularity``. Sensor noise on a
-    pendulum at rest crosses often but irregularly; a free response crosses
-    every half period.
+    intervals between crossings must not exceed ``maximum_irregularity``.
+    Sensor noise on a pendulum at rest crosses often but irregularly; a free
+    response crosses every half period.
+
+    Parameters
+    ----------
+    recording : Recording
+        The recording.
+    column : str
+        The angle column (rad).
+    minimum_crossings : int
+        Crossings of the rest value needed.
+    maximum_irregularity : float
+        Largest coefficient of variation of the intervals between crossings.
+
+    Raises
+    ------
+    NoOscillationError
+        If the column does not oscillate.
     """
     crossings = crossing_indices(recording[column])
+    where = f"{recording.source}: column '{column}'"
     if len(crossings) < minimum_crossings:
         raise NoOscillationError(
-            f"{recording.source}: column '{column}': no oscillation found "
-            f"({len(crossings)} crossings of the rest value; a free response needs at least {minimum_crossings})"
+            f"{where}: no oscillation found ({len(crossings)} crossings of the rest value; "
+            f"a free response needs at least {minimum_crossings})"
         )
     # The first crossings: late ones, near the band, may skip a half period.
     intervals = np.diff(crossings[:11])
     irregularity = float(np.std(intervals) / np.mean(intervals))
     if irregularity > maximum_irregularity:
         raise NoOscillationError(
-            f"{recording.source}: column '{column}': no oscillation found ({len(crossings)} crossings of the "
-            f"rest value at irregular intervals, coefficient of variation {irregularity:.2f}; is it only noise?)"
+            f"{where}: no oscillation found ({len(crossings)} crossings of the rest value at "
+            f"irregular intervals, coefficient of variation {irregularity:.2f}; "
+            "is it only noise?)"
         )
 
 
 def sampling_summary(recording: Recording, short: bool = False) -> str:
-    """One line describing a valid recording (``short``: file name only, not its folder)."""
+    """One line describing a valid recording.
+
+    Parameters
+    ----------
+    recording : Recording
+        The recording.
+    short : bool
+        Name the file only, not its folder.
+
+    Returns
+    -------
+    str
+        Source, kind, number of samples, sampling interval (s), time span (s)
+        and columns.
+    """
     t = recording.t
+    name = recording.name if short else recording.source
     return (
-        f"{recording.name if short else recording.source}: {recording.kind or 'recording'} with {len(recording)} samples, "
-        f"Ts = {recording.sample_time:g} s, {t[0]:g} to {t[-1]:g} s, columns {', '.join(recording.frame.columns)}"
+        f"{name}: {recording.kind or 'recording'} with {len(recording)} samples, "
+        f"Ts = {recording.sample_time:g} s, {t[0]:g} to {t[-1]:g} s, "
+        f"columns {', '.join(recording.frame.columns)}"
     )
 
 
@@ -455,6 +700,20 @@ def require_response(recording: Recording, column: str, step: StepEvent) -> None
 
     The output must leave its pre-step level by more than six times the
     pre-step noise (and by more than 1e-6 rad) somewhere after the step.
+
+    Parameters
+    ----------
+    recording : Recording
+        The recording.
+    column : str
+        The output column (rad).
+    step : StepEvent
+        The step, from :func:`find_step`.
+
+    Raises
+    ------
+    NoResponseError
+        If the output does not move.
     """
     y = recording[column]
     before = y[: step.index]
@@ -464,6 +723,6 @@ def require_response(recording: Recording, column: str, step: StepEvent) -> None
     threshold = max(6.0 * spread, 1e-6)
     if change <= threshold:
         raise NoResponseError(
-            f"{recording.source}: column '{column}' does not respond to the step in 'u' at {step.time:g} s "
-            f"(largest change {change:.3g} rad, pre-step noise {spread:.3g} rad)"
+            f"{recording.source}: column '{column}' does not respond to the step in 'u' at "
+            f"{step.time:g} s (largest change {change:.3g} rad, pre-step noise {spread:.3g} rad)"
         )

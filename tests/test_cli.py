@@ -4,13 +4,13 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import mentions_line
 
 import pendulab
 from pendulab.cli import main
@@ -19,8 +19,14 @@ TS = 0.01
 REPOSITORY = Path(pendulab.__file__).resolve().parent.parent
 
 
+def mentions_line(message: str, number: int) -> bool:
+    """True if ``message`` says ``line <number>`` (not ``line <number>0``...)."""
+    return re.search(rf"\bline {number}\b", message) is not None
+
+
 def _rows(t, *columns) -> str:
-    return "".join(",".join(f"{v:.8g}" for v in values) + "\n" for values in zip(t, *columns, strict=False))
+    rows = zip(t, *columns, strict=True)
+    return "".join(",".join(f"{v:.8g}" for v in values) + "\n" for values in rows)
 
 
 def _free(n=400, frequency=8.0, decay=0.1):

@@ -1,4 +1,4 @@
-"""``python -m pendulab identify plant``: text and JSON output on the shipped recordings, and bad input."""
+"""``python -m pendulab identify plant``: text and JSON on the shipped data, and bad input."""
 
 from __future__ import annotations
 
@@ -6,14 +6,13 @@ import json
 import re
 
 import pytest
-from conftest import one_line
-from pendulab.synthesis import REFERENCE_EXPERIMENTS
 
 import pendulab
 from pendulab.cli import main
 from pendulab.data import load_recording
-from pendulab.identification import identify_pendulum
 from pendulab.published import get
+from pendulab.servo_pendulum.experiments import REFERENCE_EXPERIMENTS
+from pendulab.servo_pendulum.identification import identify_pendulum
 
 LABELS = ["plus_pi_6", "minus_pi_6", "plus_pi_9", "minus_pi_9"]
 PENDULUM = str(pendulab.data_path("pendulum_free_response.csv"))
@@ -21,6 +20,11 @@ SERVO = [str(pendulab.data_path(f"servo_step_{label}.csv")) for label in LABELS]
 PLANT = [str(pendulab.data_path(f"plant_step_{label}.csv")) for label in LABELS]
 COMMAND = ["identify", "plant", "--pendulum", PENDULUM, "--servo", *SERVO, "--plant", *PLANT]
 PUBLISHED_K = get("plant.numerator").value / get("servo.gain").value  # -222.15 / 240.9646
+
+
+def one_line(message: str) -> bool:
+    """True if ``message`` is a single non-empty line."""
+    return bool(message) and "\n" not in message and "\r" not in message
 
 
 def run(capsys, argv):
@@ -34,11 +38,19 @@ def pendulum():
     return identify_pendulum(load_recording(PENDULUM, "pendulum"))
 
 
-def test_plant_json_with_ar_reproduces_the_report(capsys, pendulum):
-    code, out, err = run(capsys, COMMAND + ["--ar", "--json"])
+@pytest.mark.parametrize("flag", [["--ar"], ["--pendulum-model", "ar"]])
+def test_plant_json_with_ar_reproduces_the_report(capsys, pendulum, flag):
+    code, out, err = run(capsys, COMMAND + flag + ["--json"])
     assert code == 0 and err == ""
     summary = json.loads(out)
-    assert set(summary) == {"plant_gain", "numerator_gain", "servo", "pendulum", "per_step"}
+    assert set(summary) == {
+        "plant_gain",
+        "numerator_gain",
+        "servo",
+        "pendulum",
+        "delay",
+        "per_step",
+    }
     assert summary["plant_gain"] == pytest.approx(PUBLISHED_K, rel=0.05)
     assert summary["numerator_gain"] == pytest.approx(get("plant.numerator").value, rel=0.06)
     assert summary["numerator_gain"] == pytest.approx(
@@ -58,35 +70,36 @@ def test_plant_json_with_ar_reproduces_the_report(capsys, pendulum):
     # The dead times the recordings were synthesized with; the averaged, direction-blind servo
     # model does not fit each step exactly, so they come back within 15 ms.
     truth = {e.name: e.delay for e in REFERENCE_EXPERIMENTS if e.kind == "plant"}
-    for s, label in zip(steps, LABELS, strict=False):
+    for s, label in zip(steps, LABELS, strict=True):
         assert set(s) == {"source", "delay", "gain"}
         assert 0.0 <= s["delay"] <= 0.15
         assert s["delay"] == pytest.approx(truth[f"plant_step_{label}"], abs=0.015)
         assert s["gain"] == pytest.approx(PUBLISHED_K, rel=0.15)
 
 
-def test_plant_json_and_text_with_the_damped_sinusoid_pendulum(capsys, pendulum):
-    code, out, err = run(capsys, COMMAND + ["--json"])
+def test_plant_json_and_text_with_the_free_response_pendulum(capsys, pendulum):
+    code, out, err = run(capsys, COMMAND + ["--pendulum-model", "free-response", "--json"])
     assert code == 0 and err == ""
     summary = json.loads(out)
     assert summary["pendulum"]["source"] == "damped-sinusoid fit"
-    a1, a0 = pendulum.denominator
-    assert summary["pendulum"]["a1"] == pytest.approx(a1, rel=1e-12)
-    assert summary["pendulum"]["a0"] == pytest.approx(a0, rel=1e-12)
-    # Its a1 is smaller than the noise-biased AR(2) one, and K, which scales with a1, with it.
-    assert a1 < pendulum.ar_denominator[0]
+    wn, zeta = pendulum.natural_frequency, pendulum.damping_ratio
+    assert summary["pendulum"]["natural_frequency"] == pytest.approx(wn, rel=1e-12)
+    assert summary["pendulum"]["damping_ratio"] == pytest.approx(zeta, rel=1e-12)
+    # Its damping is smaller than the noise-biased AR(2) one, and K, which scales with it, too.
+    assert zeta < pendulum.ar_natural_frequency_and_damping[1]
     assert abs(summary["plant_gain"]) < 0.95 * abs(PUBLISHED_K)
     assert len(summary["per_step"]) == 4
 
-    code, text, err = run(capsys, COMMAND)
+    code, text, err = run(capsys, COMMAND + ["--pendulum-model", "free-response"])
     assert code == 0 and err == ""
     lines = text.strip().splitlines()
-    assert len(lines) == 1 + 4
+    assert len(lines) == 2 + 4
     match = re.fullmatch(r"full plant: K = (\S+), K gamma = (\S+)", lines[0])
     assert match, lines[0]
     assert float(match[1]) == pytest.approx(summary["plant_gain"], abs=5e-5)
     assert float(match[2]) == pytest.approx(summary["numerator_gain"], abs=5e-4)
-    for line, step in zip(lines[1:], summary["per_step"], strict=False):
+    assert lines[1].strip().startswith("pendulum model: damped-sinusoid fit (")
+    for line, step in zip(lines[2:], summary["per_step"], strict=True):
         m = re.fullmatch(r"\s+(.+): best dead time (\S+) s, own K (\S+)", line)
         assert m, line
         assert m[1] == step["source"]
