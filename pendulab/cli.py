@@ -54,21 +54,15 @@ from .data import (
     sampling_summary,
 )
 from .servo_pendulum.identification import (
-    RigIdentification,
+    PENDULUM_MODELS,
     find_rig_files,
     identify_pendulum,
-    identify_plant,
+    identify_plant_from_parts,
+    identify_rig,
     identify_servo,
 )
 
-__all__ = ["main", "build_parser", "PENDULUM_MODELS"]
-
-#: ``--pendulum-model`` choices: which pendulum ``identify plant`` and ``identify rig`` use.
-PENDULUM_MODELS = {
-    "refit": "damped-sinusoid fit, damping refitted on the steps",
-    "free-response": "damped-sinusoid fit",
-    "ar": "AR(2)",
-}
+__all__ = ["main", "build_parser"]
 
 BUG_REPORT = "please report this as a bug, with the command line that caused it"
 
@@ -114,27 +108,6 @@ def _require_finite(result, files) -> dict:
 
 def _print_json(summary: dict) -> None:
     print(json.dumps(summary, indent=2, allow_nan=False))
-
-
-def _pendulum_parameters(pendulum, model: str) -> tuple[float, float]:
-    if model == "ar":
-        return pendulum.ar_natural_frequency_and_damping
-    return pendulum.natural_frequency, pendulum.damping_ratio
-
-
-def _identify_plant(pendulum, servo, plant_files, model: str):
-    """``identify_plant`` with the pendulum model ``model`` (see ``PENDULUM_MODELS``)."""
-    model = model or "refit"
-    natural_frequency, damping_ratio = _pendulum_parameters(pendulum, model)
-    return identify_plant(
-        [load_recording(f, "plant") for f in plant_files],
-        servo.gain,
-        servo.pole,
-        natural_frequency,
-        damping_ratio,
-        fit_pendulum_damping=model == "refit",
-        pendulum_source=PENDULUM_MODELS[model],
-    )
 
 
 def _print_plant(result, indent: str = "") -> None:
@@ -207,7 +180,8 @@ def _servo(args) -> int:
 def _plant(args) -> int:
     pendulum = identify_pendulum(load_recording(args.pendulum, "pendulum"))
     servo = identify_servo([load_recording(f, "servo") for f in args.servo])
-    result = _identify_plant(pendulum, servo, args.plant, args.pendulum_model)
+    recordings = [load_recording(f, "plant") for f in args.plant]
+    result = identify_plant_from_parts(pendulum, servo, recordings, args.pendulum_model or "refit")
     summary = _require_finite(result, [args.pendulum, *args.servo, *args.plant])
     if args.json:
         _print_json(summary)
@@ -218,10 +192,8 @@ def _plant(args) -> int:
 
 def _rig(args) -> int:
     files = find_rig_files(args.folder)
-    pendulum = identify_pendulum(load_recording(files.pendulum, "pendulum"))
-    servo = identify_servo([load_recording(p, "servo") for p in files.servo])
-    plant = _identify_plant(pendulum, servo, files.plant, args.pendulum_model)
-    result = RigIdentification(pendulum, servo, plant)
+    result = identify_rig(args.folder, args.pendulum_model or "refit")
+    pendulum, servo, plant = result.pendulum, result.servo, result.plant
     summary = _require_finite(result, [args.folder])
     if args.json:
         _print_json(summary)

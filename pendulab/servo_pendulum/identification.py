@@ -54,6 +54,8 @@ __all__ = [
     "PlantStepFit",
     "PlantIdentification",
     "identify_plant",
+    "PENDULUM_MODELS",
+    "identify_plant_from_parts",
     "RigFiles",
     "find_rig_files",
     "RigIdentification",
@@ -465,35 +467,78 @@ class RigIdentification:
         }
 
 
-def identify_rig(folder: str | Path, fit_pendulum_damping: bool = True) -> RigIdentification:
-    """Identify pendulum, servo and full plant from a folder laid out like ``data/``.
+#: How the plant fit may model the pendulum, by name (the command line's ``--pendulum-model``).
+PENDULUM_MODELS = {
+    "refit": "damped-sinusoid fit, damping refitted on the steps",
+    "free-response": "damped-sinusoid fit",
+    "ar": "AR(2)",
+}
 
-    The plant uses the damped-sinusoid pendulum and, by default, refits its
-    damping on the steps (chapter 3).
+
+def identify_plant_from_parts(
+    pendulum: PendulumIdentification,
+    servo: ServoIdentification,
+    recordings: list[Recording],
+    pendulum_model: str = "refit",
+) -> PlantIdentification:
+    """The gain ``K`` from identified parts, with a choice of pendulum model (chapter 3).
+
+    Parameters
+    ----------
+    pendulum : PendulumIdentification
+        The pendulum (chapter 1).
+    servo : ServoIdentification
+        The servo (chapter 2).
+    recordings : list of Recording
+        Full-plant steps (columns ``t, u, theta``).
+    pendulum_model : {"refit", "free-response", "ar"}
+        ``"refit"`` (the book's choice): the damped-sinusoid pendulum with its
+        damping refitted on the steps; ``"free-response"``: the damped-sinusoid
+        pendulum as it is; ``"ar"``: the report's AR(2) poles.
+
+    Returns
+    -------
+    PlantIdentification
+    """
+    if pendulum_model not in PENDULUM_MODELS:
+        raise ValueError(
+            f"unknown pendulum model {pendulum_model!r}; "
+            f"expected one of {', '.join(PENDULUM_MODELS)}"
+        )
+    if pendulum_model == "ar":
+        natural_frequency, damping_ratio = pendulum.ar_natural_frequency_and_damping
+    else:
+        natural_frequency, damping_ratio = pendulum.natural_frequency, pendulum.damping_ratio
+    return identify_plant(
+        recordings,
+        servo.gain,
+        servo.pole,
+        natural_frequency,
+        damping_ratio,
+        fit_pendulum_damping=pendulum_model == "refit",
+        pendulum_source=PENDULUM_MODELS[pendulum_model],
+    )
+
+
+def identify_rig(folder: str | Path, pendulum_model: str = "refit") -> RigIdentification:
+    """Identify pendulum, servo and full plant from a folder laid out like ``data/``.
 
     Parameters
     ----------
     folder : str or pathlib.Path
         See :func:`find_rig_files`.
-    fit_pendulum_damping : bool
-        Passed to :func:`identify_plant`.
+    pendulum_model : {"refit", "free-response", "ar"}
+        The pendulum model of the plant fit (:func:`identify_plant_from_parts`);
+        by default the book's, the damped-sinusoid pendulum with its damping
+        refitted on the steps (chapter 3).
 
     Returns
     -------
     RigIdentification
-        The pendulum, servo and full-plant identifications.
     """
     files = find_rig_files(folder)
     pendulum = identify_pendulum(load_recording(files.pendulum, "pendulum"))
     servo = identify_servo([load_recording(p, "servo") for p in files.servo])
-    plant = identify_plant(
-        [load_recording(p, "plant") for p in files.plant],
-        servo.gain,
-        servo.pole,
-        pendulum.natural_frequency,
-        pendulum.damping_ratio,
-        fit_pendulum_damping=fit_pendulum_damping,
-        pendulum_source="damped-sinusoid fit"
-        + (", damping refitted on the steps" if fit_pendulum_damping else ""),
-    )
+    recordings = [load_recording(p, "plant") for p in files.plant]
+    plant = identify_plant_from_parts(pendulum, servo, recordings, pendulum_model)
     return RigIdentification(pendulum, servo, plant)
