@@ -1,4 +1,5 @@
-"""PID controllers (:mod:`pendulab.controllers`): discretization, difference equations, anti-windup, C code.
+"""PID controllers (:mod:`pendulab.controllers`): discretization, difference equations, anti-
+windup, C code.
 
 The discrete controllers are checked against the substitutions written out
 by hand (backward difference ``s = (z - 1)/(Ts z)``, Tustin
@@ -21,14 +22,17 @@ import pytest
 from pendulab.controllers import (
     METHODS,
     PID,
+    Controller,
+    DiscreteController,
     DiscretePID,
     difference_equation,
     format_difference_equation,
 )
+from pendulab.servo_pendulum.models import COMMAND_LIMIT
 
 TS = 0.01
 KP, KI, KD = -0.4, -5.0, -0.01  # the report's gains (§3.3-3.5)
-LIMIT = np.pi / 3
+LIMIT = COMMAND_LIMIT  # the rig's servo range, pi/3; PID has no limit by default
 GCC = shutil.which("gcc")
 
 # Points where the discrete transfer functions are compared: on the unit circle and off it.
@@ -38,7 +42,8 @@ Z_POINTS = np.concatenate(
 
 
 def hand_discrete(pid: PID, ts: float, method: str, z):
-    """``C(z)`` by hand: the continuous ``kp + ki/s + kd s/(Tf s + 1)`` with ``s`` substituted, or term-wise ZOH."""
+    """``C(z)`` by hand: the continuous ``kp + ki/s + kd s/(Tf s + 1)`` with ``s`` substituted, or
+    term-wise ZOH."""
     z = np.asarray(z, complex)
     kp, ki, kd, tf = pid.kp, pid.ki, pid.kd, pid.derivative_filter
     if method == "zoh":
@@ -76,7 +81,8 @@ def test_pi_backward_difference_by_hand():
 
 
 def test_pi_tustin_by_hand():
-    # kp + (ki Ts/2)(z + 1)/(z - 1) = ((kp + ki Ts/2) z + (ki Ts/2 - kp))/(z - 1) = (-0.425 z + 0.375)/(z - 1).
+    # kp + (ki Ts/2)(z + 1)/(z - 1) = ((kp + ki Ts/2) z + (ki Ts/2 - kp))/(z - 1) = (-0.425 z +
+    # 0.375)/(z - 1).
     num, den = coefficients(PID(kp=KP, ki=KI).discretize(TS, "tustin"))
     np.testing.assert_allclose(num, [-0.425, 0.375], rtol=1e-12)
     np.testing.assert_allclose(den, [1.0, -1.0], rtol=1e-12)
@@ -127,12 +133,14 @@ def test_proper_controllers_by_hand(pid, method):
     np.testing.assert_allclose(
         evaluate(C, Z_POINTS), hand_discrete(pid, TS, method, Z_POINTS), rtol=1e-9
     )
-    # No pole-zero pairs left over from the state-space route: the order is the number of dynamic terms.
+    # No pole-zero pairs left over from the state-space route: the order is the number of dynamic
+    # terms.
     assert len(coefficients(C)[1]) - 1 == bool(pid.ki) + bool(pid.kd)
 
 
 def test_filtered_pd_backward_by_hand():
-    # Tf = Ts = 0.01: -0.4 + kd (z - 1)/((Tf + Ts) z - Tf) = -0.4 - 0.5 (z - 1)/(z - 0.5) = (-0.9 z + 0.7)/(z - 0.5).
+    # Tf = Ts = 0.01: -0.4 + kd (z - 1)/((Tf + Ts) z - Tf) = -0.4 - 0.5 (z - 1)/(z - 0.5) = (-0.9 z
+    # + 0.7)/(z - 0.5).
     num, den = coefficients(
         PID(kp=KP, kd=KD, derivative_filter=0.01).discretize(TS, "backward_diff")
     )
@@ -154,7 +162,8 @@ def test_unfiltered_pd_backward_difference():
 
 
 def test_unfiltered_pd_tustin_has_a_pole_at_minus_one():
-    # kp + kd (2/Ts)(z - 1)/(z + 1) = ((kp + 2 kd/Ts) z + (kp - 2 kd/Ts))/(z + 1) = (-2.4 z + 1.6)/(z + 1).
+    # kp + kd (2/Ts)(z - 1)/(z + 1) = ((kp + 2 kd/Ts) z + (kp - 2 kd/Ts))/(z + 1) = (-2.4 z +
+    # 1.6)/(z + 1).
     C = PID(kp=KP, kd=KD).discretize(TS, "tustin")
     num, den = coefficients(C)
     np.testing.assert_allclose(num, [-2.4, 1.6], rtol=1e-12)
@@ -191,7 +200,8 @@ def test_bad_arguments():
         PID(kp=KP, output_limit=0.0)
 
 
-# --------------------------------------------------------------------------- implementation = transfer function
+# --------------------------------------------------------------------------- implementation =
+# transfer function
 IMPLEMENTED = [
     (PID(kp=KP, output_limit=None), METHODS),
     (PID(kp=KP, ki=KI, output_limit=None), METHODS),
@@ -238,7 +248,8 @@ def test_difference_equation_by_hand_on_a_short_sequence(method):
     )
 
 
-# --------------------------------------------------------------------------- difference equation text
+# --------------------------------------------------------------------------- difference equation
+# text
 def test_difference_equation_coefficients_of_the_backward_pi():
     b, a = difference_equation(PID(kp=KP, ki=KI).discretize(TS, "backward_diff"))
     np.testing.assert_allclose(b, [-0.45, 0.4], rtol=1e-12)
@@ -262,7 +273,8 @@ def test_difference_equation_pads_the_numerator():
 
 
 def parse_terms(text: str) -> dict[tuple[str, int], float]:
-    """``{(signal, lag): coefficient}`` from ``u[k] = c e[k] + c e[k-1] + c u[k-1]`` (a bare signal is 1)."""
+    """``{(signal, lag): coefficient}`` from ``u[k] = c e[k] + c e[k-1] + c u[k-1]`` (a bare signal
+    is 1)."""
     left, right = text.split("=")
     assert left.strip() == "u[k]"
     terms = {}
@@ -298,7 +310,8 @@ def test_format_difference_equation_other_signs():
     assert format_difference_equation(PID(kp=KP).discretize(TS, "tustin")) == "u[k] = -0.4 e[k]"
 
 
-# --------------------------------------------------------------------------- anti-windup and saturation
+# --------------------------------------------------------------------------- anti-windup and
+# saturation
 def windup_run(
     method: str, clamped: bool, n_push: int = 200, n_back: int = 300, error: float = 2.0
 ):
@@ -323,7 +336,8 @@ def samples_at_upper_limit_after_reversal(outputs, n_push=200):
 
 
 def test_clamping_backward_pi_by_hand():
-    # e = -2: P term 0.8, each sample adds ki Ts e = 0.1 to the integral. I = 0.1 (u = 0.9), 0.2 (u = 1.0);
+    # e = -2: P term 0.8, each sample adds ki Ts e = 0.1 to the integral. I = 0.1 (u = 0.9), 0.2 (u
+    # = 1.0);
     # the next would give 1.1 > pi/3, so the integral stays at 0.2 from then on.
     outputs, integrals = windup_run("backward_diff", clamped=True)
     np.testing.assert_allclose(outputs[:2], [0.9, 1.0], rtol=1e-12)
@@ -364,9 +378,9 @@ def test_clamped_integral_stays_bounded_and_recovers_sooner(method):
 @pytest.mark.parametrize(
     "pid",
     [
-        PID(kp=KP, ki=KI),
-        PID(kp=-3.0, ki=-20.0, kd=KD, derivative_filter=0.02),
-        PID(kp=KP, kd=-0.05, derivative_filter=0.01),
+        PID(kp=KP, ki=KI, output_limit=LIMIT),
+        PID(kp=-3.0, ki=-20.0, kd=KD, derivative_filter=0.02, output_limit=LIMIT),
+        PID(kp=KP, kd=-0.05, derivative_filter=0.01, output_limit=LIMIT),
     ],
     ids=lambda p: p.name,
 )
@@ -392,7 +406,7 @@ def test_no_limit_means_no_saturation():
 
 # --------------------------------------------------------------------------- C code
 C_PID = PID(
-    kp=KP, ki=KI, kd=KD, derivative_filter=0.02
+    kp=KP, ki=KI, kd=KD, derivative_filter=0.02, output_limit=LIMIT
 )  # every coefficient non-integer in all three methods
 
 
@@ -403,7 +417,7 @@ def float_literals(code: str) -> np.ndarray:
 
 
 def hand_coefficients(method: str) -> dict[str, float]:
-    """The constants of the difference equations (see the :class:`DiscretePID` docstring), by hand."""
+    """The constants of the difference equations (see :class:`DiscretePID`), by hand."""
     kp, ki, kd, tf, ts = C_PID.kp, C_PID.ki, C_PID.kd, C_PID.derivative_filter, TS
     if method == "backward_diff":
         alpha, beta, integral = tf / (tf + ts), kd / (tf + ts), ki * ts
@@ -430,13 +444,15 @@ def test_c_code_contains_coefficients_and_clamping(method):
 
 
 def compile_and_run(code: str, function_name: str, inputs, tmp_path) -> np.ndarray:
-    """Compile ``code`` with a ``main`` that feeds it ``inputs`` (strict C99, warnings as errors) and run it."""
+    """Compile ``code`` with a ``main`` that feeds it ``inputs`` (strict C99, warnings as errors)
+    and run it."""
     body = ",".join(f"{float(x):.9e}f" for x in inputs)
     main = (
         "#include <math.h>\n#include <stdio.h>\n" + code + "\n"
         f"static const float inputs[{len(inputs)}] = {{{body}}};\n"
         "int main(void) {\n"
-        f'    for (int k = 0; k < {len(inputs)}; ++k) printf("%.9g\\n", (double){function_name}(inputs[k]));\n'
+        f"    for (int k = 0; k < {len(inputs)}; ++k)\n"
+        f'        printf("%.9g\\n", (double){function_name}(inputs[k]));\n'
         "    return 0;\n}\n"
     )
     source, program = tmp_path / "controller.c", tmp_path / "controller"
@@ -463,13 +479,14 @@ def compile_and_run(code: str, function_name: str, inputs, tmp_path) -> np.ndarr
     return np.array([float(line) for line in result.stdout.split()])
 
 
-#: Controllers whose C code is compiled: the report's three loop controllers (whose constants include
+# : Controllers whose C code is compiled: the report's three loop controllers (whose constants
+# include
 #: the integers 0 and -1), a PID with filter in every method, and one without an output limit.
 C_CASES = [
-    pytest.param(PID(kp=KP), "backward_diff", id="report-P-backward"),
-    pytest.param(PID(kp=KP, kd=KD), "backward_diff", id="report-PD-backward"),
-    pytest.param(PID(kp=KP, kd=KD), "tustin", id="report-PD-tustin"),
-    pytest.param(PID(kp=-1.0, ki=KI), "zoh", id="integer-kp-PI-zoh"),
+    pytest.param(PID(kp=KP, output_limit=LIMIT), "backward_diff", id="report-P-backward"),
+    pytest.param(PID(kp=KP, kd=KD, output_limit=LIMIT), "backward_diff", id="report-PD-backward"),
+    pytest.param(PID(kp=KP, kd=KD, output_limit=LIMIT), "tustin", id="report-PD-tustin"),
+    pytest.param(PID(kp=-1.0, ki=KI, output_limit=LIMIT), "zoh", id="integer-kp-PI-zoh"),
     *[pytest.param(C_PID, method, id=f"PID+filter-{method}") for method in METHODS],
     pytest.param(
         PID(kp=KP, ki=KI, kd=KD, derivative_filter=0.02, output_limit=None),
@@ -481,7 +498,8 @@ C_CASES = [
 
 @pytest.mark.parametrize("pid, method", C_CASES)
 def test_c_code_has_only_valid_float_literals(pid, method):
-    # Without a compiler: '0f', '-1f' (an integer constant with a float suffix) and 'inff' are not C.
+    # Without a compiler: '0f', '-1f' (an integer constant with a float suffix) and 'inff' are not
+    # C.
     code = pid.implementation(TS, method).c_code()
     assert re.search(r"(?<![\w.])\d+f\b", code) is None, code
     assert re.search(r"\b(inff|nanf|inf|nan)\b", code) is None, code
@@ -500,7 +518,83 @@ def test_c_code_compiles_and_matches_update(pid, method, tmp_path):
     if pid.output_limit is not None:
         assert np.any(np.abs(expected) == LIMIT) and np.any(np.abs(expected) < LIMIT)
     outputs = compile_and_run(controller.c_code("step"), "step", inputs, tmp_path)
-    # Single-precision arithmetic: a few units of 1e-7 relative per operation, on outputs of a few rad.
+    # Single-precision arithmetic: a few units of 1e-7 relative per operation, on outputs of a few
+    # rad.
     np.testing.assert_allclose(
         outputs, expected, rtol=0, atol=2e-5 * max(1.0, np.max(np.abs(expected)))
     )
+
+
+# --------------------------------------------------------------------------- defaults and
+# protocols
+def test_no_output_limit_by_default():
+    # The rig's pi/3 is the rig's, not the controller's: pass output_limit=COMMAND_LIMIT for it.
+    assert PID(kp=KP).output_limit is None
+    outputs = run(PID(kp=-10.0).implementation(TS, "backward_diff"), [1.0, -2.0])
+    np.testing.assert_allclose(outputs, [-10.0, 20.0], rtol=1e-15)
+
+
+def test_pid_and_its_implementation_satisfy_the_protocols():
+    pid = PID(kp=KP, ki=KI, kd=KD, derivative_filter=0.02)
+    assert isinstance(pid, Controller)
+    for method in METHODS:
+        implementation = pid.implementation(TS, method)
+        assert isinstance(implementation, DiscreteController)
+        assert isinstance(implementation, DiscretePID)
+        assert implementation.sample_time == TS
+    # And the protocols are not vacuous: an object without the methods does not satisfy them.
+    assert not isinstance(object(), Controller)
+    assert not isinstance(object(), DiscreteController)
+    assert not isinstance(pid, DiscreteController)  # no update(): a design, not an implementation
+
+
+def test_any_object_with_the_methods_is_a_discrete_controller():
+    class Doubler:
+        sample_time = TS
+
+        def reset(self):
+            pass
+
+        def update(self, error):
+            return 2.0 * error
+
+    assert isinstance(Doubler(), DiscreteController)
+
+
+def test_frequency_response_is_the_continuous_design():
+    pid = PID(kp=KP, ki=KI, kd=KD, derivative_filter=0.02)
+    w = np.array([0.1, 1.0, 7.9, 50.0, 400.0])
+    s = 1j * w
+    by_hand = KP + KI / s + KD * s / (0.02 * s + 1)
+    response = pid.frequency_response(w)
+    np.testing.assert_allclose(np.asarray(response.omega), w, rtol=1e-15)
+    np.testing.assert_allclose(np.asarray(response.complex, complex).ravel(), by_hand, rtol=1e-12)
+
+
+@pytest.mark.parametrize(
+    "pid",
+    [PID(kp=KP, kd=KD), PID(kp=KP, ki=KI, kd=KD), PID(kp=0.0, ki=2.0, kd=-0.3)],
+    ids=lambda p: p.name,
+)
+def test_tustin_of_an_unfiltered_pid_is_the_bilinear_substitution(pid):
+    # C(s) = (kd s^2 + kp s + ki) / s with s = c (z - 1)/(z + 1), c = 2/Ts; times (z + 1)^2 / (z +
+    # 1)^2: num = kd c^2 (z - 1)^2 + kp c (z - 1)(z + 1) + ki (z + 1)^2, den = c (z - 1)(z + 1).
+    # Without an integral term the common factor (z + 1) cancels: num / (z + 1), den = c (z - 1)...
+    # over (z + 1) instead, i.e. C(s) = kd s + kp gives num = kd c (z - 1) + kp (z + 1), den = z +
+    # 1.
+    c = 2.0 / TS
+    zm1, zp1 = np.array([1.0, -1.0]), np.array([1.0, 1.0])
+    if pid.ki:
+        num = (
+            pid.kd * c**2 * np.polymul(zm1, zm1)
+            + pid.kp * c * np.polymul(zm1, zp1)
+            + pid.ki * np.polymul(zp1, zp1)
+        )
+        den = c * np.polymul(zm1, zp1)
+    else:
+        num = pid.kd * c * zm1 + pid.kp * zp1
+        den = zp1
+    num, den = num / den[0], den / den[0]
+    got_num, got_den = coefficients(pid.discretize(TS, "tustin"))
+    np.testing.assert_allclose(got_den, den, rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(got_num, num, rtol=1e-12, atol=1e-12 * np.max(np.abs(num)))

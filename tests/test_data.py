@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from conftest import csv_text, mentions_line, one_line
+from helpers import csv_text, mentions_line, one_line
 
 from pendulab import data as D
 from pendulab.data import (
@@ -24,17 +24,13 @@ from pendulab.data import (
     SamplingError,
     TimeAxisError,
     TooFewSamplesError,
-    count_oscillations,
     find_step,
     guess_kind,
     load_recording,
 )
-from pendulab.identification import (
-    fit_critically_damped_servo,
-    fit_free_servo,
-    identify_pendulum,
-    identify_servo,
-)
+from pendulab.identification import fit_critically_damped_step, fit_two_pole_step
+from pendulab.servo_pendulum import identify_pendulum, identify_servo
+from pendulab.signals import count_oscillations
 
 TS = 0.01
 
@@ -318,7 +314,8 @@ def test_too_few_samples_for_pendulum_identification(make_csv):
     t = np.arange(n) * TS
     theta = 0.2 * np.exp(-0.1 * t) * np.cos(60 * t)
     path = make_csv(
-        "short_free.csv", "t,theta\n" + "".join(f"{a:.2f},{b:.8g}\n" for a, b in zip(t, theta, strict=False))
+        "short_free.csv",
+        "t,theta\n" + "".join(f"{a:.2f},{b:.8g}\n" for a, b in zip(t, theta, strict=False)),
     )
     recording = load_recording(path, "pendulum")
     assert (
@@ -334,12 +331,14 @@ def _servo_file(make_csv, name, n, step_index, final=0.5):
     u = np.where(np.arange(n) >= step_index, final, 0.0)
     elapsed = np.clip(t - t[step_index], 0, None)
     phi = u * (1 - (1 + 12 * elapsed) * np.exp(-12 * elapsed))
-    text = "t,u,phi\n" + "".join(f"{a:.2f},{b:.8g},{c:.8g}\n" for a, b, c in zip(t, u, phi, strict=False))
+    text = "t,u,phi\n" + "".join(
+        f"{a:.2f},{b:.8g},{c:.8g}\n" for a, b, c in zip(t, u, phi, strict=False)
+    )
     return make_csv(name, text)
 
 
 @pytest.mark.parametrize(
-    "fit", [fit_critically_damped_servo, fit_free_servo, lambda r: identify_servo([r])]
+    "fit", [fit_critically_damped_step, fit_two_pole_step, lambda r: identify_servo([r])]
 )
 def test_too_few_samples_after_the_step(make_csv, fit):
     path = _servo_file(make_csv, "late_step.csv", n=60, step_index=45)  # 15 samples after the step
@@ -353,13 +352,13 @@ def test_too_few_samples_after_the_step(make_csv, fit):
 def test_enough_samples_after_the_step(make_csv):
     # The same kind of file with a long enough tail is accepted (the check is not always raising).
     path = _servo_file(make_csv, "ok_step.csv", n=150, step_index=45)
-    fit = fit_critically_damped_servo(load_recording(path, "servo"))
+    fit = fit_critically_damped_step(load_recording(path, "servo"))
     assert fit.pole == pytest.approx(-12.0, rel=1e-4)
     assert fit.dc_gain == pytest.approx(1.0, rel=1e-4)
 
 
 @pytest.mark.parametrize(
-    "fit", [find_step, fit_critically_damped_servo, lambda r: identify_servo([r])]
+    "fit", [find_step, fit_critically_damped_step, lambda r: identify_servo([r])]
 )
 def test_constant_command_has_no_step(make_csv, fit):
     n = 100
@@ -395,7 +394,8 @@ def test_monotone_decay_has_no_oscillation(make_csv):
     t = np.arange(n) * TS
     theta = 0.3 * np.exp(-t / 0.7)
     path = make_csv(
-        "creep.csv", "t,theta\n" + "".join(f"{a:.2f},{b:.8g}\n" for a, b in zip(t, theta, strict=False))
+        "creep.csv",
+        "t,theta\n" + "".join(f"{a:.2f},{b:.8g}\n" for a, b in zip(t, theta, strict=False)),
     )
     recording = load_recording(path, "pendulum")
     with pytest.raises(NoOscillationError) as info:
@@ -477,5 +477,5 @@ def test_servo_that_does_not_move_names_the_column(make_csv):
     lines = "".join(f"{k * TS:.2f},{0.5 if k >= 100 else 0.0},0.0\n" for k in range(300))
     path = make_csv("stuck.csv", "t,u,phi\n" + lines)
     with pytest.raises(D.NoResponseError) as info:
-        fit_critically_damped_servo(load_recording(path, "servo"))
+        fit_critically_damped_step(load_recording(path, "servo"))
     check_message(info.value, path, "'phi'", "does not respond")

@@ -4,7 +4,8 @@ Every module of ``pendulab`` belongs to one layer (see ``pendulab/__init__.py``)
 A module may import from its own layer or from layers below it; the
 subpackages of different physical systems never import each other; and the
 import graph has no cycles. The imports are read from the source with
-:mod:`ast`, so the test sees function-level imports too.
+:mod:`ast`, so the test sees function-level imports too (but not those under
+``if TYPE_CHECKING:``, which never run).
 """
 
 from __future__ import annotations
@@ -57,7 +58,12 @@ def _imports(name: str, path: Path) -> set[str]:
     is_package = path.name == "__init__.py"
     package = name if is_package else name.rsplit(".", 1)[0]
     found = set()
-    for node in ast.walk(ast.parse(path.read_text())):
+    tree = ast.parse(path.read_text())
+    # Imports under "if TYPE_CHECKING:" serve annotations only and never run.
+    for node in ast.walk(tree):
+        if isinstance(node, ast.If) and getattr(node.test, "id", None) == "TYPE_CHECKING":
+            node.body = []
+    for node in ast.walk(tree):
         if isinstance(node, ast.Import):
             found.update(a.name for a in node.names if a.name.split(".")[0] == "pendulab")
         elif isinstance(node, ast.ImportFrom):

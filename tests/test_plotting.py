@@ -197,7 +197,8 @@ def test_plot_response_grid_one_column(no_warnings):
     assert tuple(fig.get_size_inches()) == pytest.approx((7.0, 4.0))
 
 
-# =========================================================================== plot_noise_sensitivity
+# ===========================================================================
+# plot_noise_sensitivity
 def _sensitivity_frame(sample_times=None):
     rows = []
     estimators = ["AR(2) least squares", "AR(2) instrumental variables", "damped-sinusoid fit"]
@@ -323,7 +324,8 @@ def test_plot_bode(no_warnings):
     np.testing.assert_allclose(
         top.get_lines()[0].get_ydata(), -10 * np.log10(1 + w**2), rtol=1e-12
     )
-    # Unwrapped phase of the delayed response: -atan(w) - 0.1 w, in degrees (beyond -180 at the top).
+    # Unwrapped phase of the delayed response: -atan(w) - 0.1 w, in degrees (beyond -180 at the
+    # top).
     np.testing.assert_allclose(
         bottom.get_lines()[1].get_ydata(), np.rad2deg(-np.arctan(w) - 0.1 * w), atol=1e-9
     )

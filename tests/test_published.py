@@ -13,9 +13,11 @@ import pytest
 
 from pendulab import published
 from pendulab.published import (
+    CLAIMS,
     LAB_REPORT,
     THESIS,
     VALUES,
+    claims_table,
     comparison_table,
     consistency_checks,
     consistency_table,
@@ -226,3 +228,87 @@ def test_lab_report_transfer_function():
     s = 2j
     expected = -222.15 * s**2 / ((s - p) ** 2 * (s**2 + 0.3585 * s + 62.04))
     assert complex(G(s)) == pytest.approx(expected, rel=1e-12)
+
+
+# --------------------------------------------------------------------------- claims and the state
+# space
+def test_claims_table_statuses():
+    rows = [
+        ("p.stable", "poles", True),
+        ("pd.formula", "algebra", False),
+        ("pi.u_ramps", "sim", None),
+    ]
+    table = claims_table(rows)
+    assert list(table.columns) == ["claim", "section", "our evidence", "status"]
+    assert list(table["status"]) == ["reproduced", "does not hold", "partly"]
+    assert list(table["our evidence"]) == ["poles", "algebra", "sim"]
+    assert list(table["claim"]) == [CLAIMS[k].text for k, _, _ in rows]
+    assert list(table["section"]) == ["§3.3", "§3.5", "§3.4.1"]
+
+
+def test_claims_table_empty_and_unknown_key():
+    assert len(claims_table([])) == 0
+    with pytest.raises(KeyError):
+        claims_table([("no.such.claim", "x", True)])
+
+
+def test_claims_table_rejects_a_status_other_than_true_false_none():
+    with pytest.raises(ValueError, match="True, False or None"):
+        claims_table([("p.stable", "x", "yes")])
+
+
+def test_lab_report_state_space_entries():
+    sys = lab_report_state_space()
+
+    def v(key):
+        return get(key).value
+
+    A = np.asarray(sys.A)
+    expected = np.array(
+        [
+            [0, 1, 0, 0],
+            [-61.8768, -0.3136, 222.1301, 26.9333],
+            [0, 0, 0, 1],
+            [0, 0, -272.0799, -38.9897],
+        ]
+    )
+    np.testing.assert_array_equal(A, expected)
+    np.testing.assert_array_equal(np.asarray(sys.B).ravel(), [0, -222.1488, 0, 240.9646])
+    np.testing.assert_array_equal(np.asarray(sys.C), [[1, 0, 0, 0]])
+    np.testing.assert_array_equal(np.asarray(sys.D), [[0]])
+    assert A[1, 0] == v("ss.A21")
+    assert sys.state_labels == ["theta", "theta_dot", "phi", "phi_dot"]
+
+
+def test_lab_report_state_space_poles_and_transfer_function():
+    sys = lab_report_state_space()
+    # Block triangular: the pendulum's and the servo's second-order factors.
+    expected = np.concatenate([np.roots([1, 0.3136, 61.8768]), np.roots([1, 38.9897, 272.0799])])
+    np.testing.assert_allclose(
+        np.sort_complex(np.linalg.eigvals(np.asarray(sys.A))),
+        np.sort_complex(expected),
+        rtol=1e-10,
+    )
+    # The servo poles are real and distinct (about -9.1 and -29.9 rad/s), not a double pole.
+    servo = np.sort(np.roots([1, 38.9897, 272.0799]).real)
+    assert servo[0] == pytest.approx(-29.9, abs=0.1) and servo[1] == pytest.approx(-9.1, abs=0.1)
+    # C (sI - A)^-1 B by hand: [B2 (s^2 + beta s + alpha) + B4 (A24 s + A23)] / (pendulum * servo).
+    B2, B4, A23, A24, alpha, beta = -222.1488, 240.9646, 222.1301, 26.9333, 272.0799, 38.9897
+    num = [B2, B2 * beta + B4 * A24, B2 * alpha + B4 * A23]
+    den = np.polymul([1, 0.3136, 61.8768], [1, beta, alpha])
+    for w in (0.3, 7.9, 40.0):
+        s = 1j * w
+        by_hand = np.polyval(num, s) / np.polyval(den, s)
+        assert complex(sys(s)) == pytest.approx(by_hand, rel=1e-9)
+
+
+def test_comparison_table_method_column_is_blank_where_a_row_gives_none():
+    from pendulab.published import comparison_table
+
+    table = comparison_table(
+        [("servo.pole", -14.6789, None, "critically damped fit"), ("servo.gain", 240.9646)]
+    )
+    assert list(table["method"]) == ["critically damped fit", ""]
+    assert list(table["status"]) == ["reproduced", "reproduced"]
+    # Without any method the column is absent.
+    assert "method" not in comparison_table([("servo.gain", 240.9646)]).columns

@@ -1,8 +1,10 @@
-"""Design tools for the dead time (:mod:`pendulab.delay`): Padé, its validity, the phase budget.
+"""Dead time (:mod:`pendulab.delay`): exact delayed step responses, Padé, its validity, the phase
+budget.
 
 Every expected value is written out by hand: the Padé approximants of orders
 1 and 2 are known in closed form, and the phase of an all-pass ``D(-s)/D(s)``
-is ``-2 arg D(jw)``.
+is ``-2 arg D(jw)``. Delayed step responses are compared with python-control's step response
+and with the closed-form step response of a double pole.
 """
 
 from __future__ import annotations
@@ -15,12 +17,14 @@ from scipy.optimize import brentq
 from pendulab.delay import (
     crossover_limit,
     delay_samples,
+    delayed_step_response,
     design_delay,
     pade,
     pade_phase_error,
     pade_validity_frequency,
 )
 from pendulab.published import get
+from pendulab.servo_pendulum.models import critically_damped_servo_tf, full_plant_tf, servo_tf
 
 TAU = 0.065  # the report's design delay: 0.06 s dead time + half of a 0.01 s sample
 FREQUENCIES = np.array([0.1, 1.0, 8.0, 15.38, 40.0, 300.0])
@@ -118,13 +122,15 @@ def test_phase_error_on_a_dense_grid_from_zero(order):
 
 @pytest.mark.parametrize("order, w", [(2, 200.0), (6, 100.0)])
 def test_phase_error_at_a_single_high_frequency(order, w):
-    # Order 2 at 200 rad/s: 13 - 2 atan2(6.5, 1 - 169/12) = 7.639 rad; the code returns 13.92 (= + 2 pi).
+    # Order 2 at 200 rad/s: 13 - 2 atan2(6.5, 1 - 169/12) = 7.639 rad; the code returns 13.92 (= +
+    # 2 pi).
     expected = exact_pade_error(TAU, order, [w])
     np.testing.assert_allclose(pade_phase_error(TAU, order, [w]), expected, rtol=0, atol=1e-9)
 
 
 def test_report_pade_validity_is_one_over_the_delay():
-    # The report: the Padé approximation of the 0.065 s delay is "valid up to 15.38 rad/s" = 1/0.065.
+    # The report: the Padé approximation of the 0.065 s delay is "valid up to 15.38 rad/s" =
+    # 1/0.065.
     published = get("limits.pade_validity").value
     assert 1.0 / TAU == pytest.approx(15.3846, abs=1e-4)
     assert abs(published - 1.0 / TAU) < 0.005  # 15.38 is 1/0.065 rounded to two decimals
@@ -213,3 +219,80 @@ def test_delay_samples_whole_multiples(delay, expected):
 def test_delay_samples_rejects_fractions_of_a_sample(delay):
     with pytest.raises(ValueError, match="whole number"):
         delay_samples(delay, 0.01)
+
+
+# --------------------------------------------------------------------------- delayed step
+# responses A full plant that is not the report's: K, gamma, p, omega_n, zeta.
+K, GAMMA, P, WN, ZETA = -0.7, 150.0, -12.0, np.sqrt(60.0), 0.3 / (2 * np.sqrt(60.0))
+SERVO = critically_damped_servo_tf(GAMMA, P)
+PLANT = full_plant_tf(K, GAMMA, P, WN, ZETA)
+
+
+@pytest.mark.parametrize(
+    "system",
+    [SERVO, PLANT, servo_tf(50.0, 2.0, 40.0)],
+    ids=["servo", "full plant", "underdamped"],
+)
+def test_zero_delay_matches_control_step_response(system):
+    t = np.arange(400) * 0.01
+    ours = delayed_step_response(system, t, step_time=0.0)
+    reference = np.asarray(ct.step_response(system, T=t).outputs, float)
+    np.testing.assert_allclose(ours, reference, rtol=0, atol=1e-9 * np.max(np.abs(reference)))
+
+
+@pytest.mark.parametrize("n", [1, 3, 6])
+def test_whole_sample_delay_shifts_by_n_samples(n):
+    ts = 0.01
+    t = np.arange(300) * ts
+    plant = PLANT
+    base = delayed_step_response(plant, t, step_time=0.5, amplitude=0.4)
+    shifted = delayed_step_response(plant, t, step_time=0.5, amplitude=0.4, delay=n * ts)
+    np.testing.assert_allclose(shifted[n:], base[:-n], rtol=0, atol=1e-12)
+    np.testing.assert_array_equal(shifted[: 50 + n], 0.0)  # at rest until step time + delay
+    assert shifted[50 + n + 1] != 0.0
+
+
+@pytest.mark.parametrize(
+    "delay, step_time, amplitude", [(0.0234, 1.0, 0.5), (0.0234, 0.0, -0.3), (0.0567, 0.503, 1.0)]
+)
+def test_fractional_delay_matches_analytic_response(delay, step_time, amplitude):
+    ts = 0.01
+    t = np.arange(300) * ts
+    dc = GAMMA / P**2
+    w = -P
+    elapsed = np.clip(t - step_time - delay, 0.0, None)
+    expected = amplitude * dc * (1 - (1 + w * elapsed) * np.exp(-w * elapsed))
+    ours = delayed_step_response(SERVO, t, step_time, amplitude, delay)
+    np.testing.assert_allclose(ours, expected, rtol=0, atol=1e-9)
+
+
+def test_step_before_the_recording_starts():
+    t = 2.0 + np.arange(100) * 0.01  # the step happened at 1.9 s, before the first sample
+    w, dc = -P, GAMMA / P**2
+    elapsed = t - 1.9
+    expected = dc * (1 - (1 + w * elapsed) * np.exp(-w * elapsed))
+    np.testing.assert_allclose(delayed_step_response(SERVO, t, 1.9), expected, atol=1e-9)
+
+
+def test_step_after_the_recording_is_all_zero():
+    t = np.arange(50) * 0.01
+    np.testing.assert_array_equal(delayed_step_response(SERVO, t, 1.0), 0.0)
+
+
+def test_feedthrough_is_included():
+    # G = (s + 3) / (s + 1) = 1 + 2/(s + 1): step response 1 + 2 (1 - e^{-t}).
+    t = np.arange(100) * 0.02
+    y = delayed_step_response(ct.tf([1.0, 3.0], [1.0, 1.0]), t, step_time=0.0)
+    np.testing.assert_allclose(y, 1 + 2 * (1 - np.exp(-t)), atol=1e-9)
+
+
+def test_delayed_step_response_rejects_bad_input():
+    t = np.arange(10) * 0.01
+    with pytest.raises(ValueError, match="non-negative"):
+        delayed_step_response(SERVO, t, 0.0, delay=-0.01)
+    with pytest.raises(ValueError, match="continuous"):
+        delayed_step_response(ct.tf([1.0], [1.0, -0.5], 0.01), t, 0.0)
+    with pytest.raises(ValueError, match="single"):
+        delayed_step_response(
+            ct.ss(np.eye(2) * -1, np.eye(2), np.eye(2), np.zeros((2, 2))), t, 0.0
+        )

@@ -1,0 +1,342 @@
+"""Linear analysis of a loop (:mod:`pendulab.simulation.loop_analysis`): the exact discrete loop,
+its poles and stability against a loop assembled here from scratch, every crossing of the
+report's loop gain against its printed transfer function, and the actuator-limit sweep on
+``1/(s+1)``, simple enough for closed forms.
+"""
+
+from __future__ import annotations
+
+import control as ct
+import numpy as np
+import pytest
+from scipy.linalg import expm
+from scipy.optimize import brentq, linear_sum_assignment
+
+from pendulab.controllers import METHODS, PID
+from pendulab.published import get, lab_report_transfer_function
+from pendulab.simulation import (
+    actuator_limit_sweep,
+    discrete_loop,
+    discrete_loop_poles,
+    loop_crossings,
+    loop_is_stable,
+    loop_stability,
+)
+
+TS = 0.01
+KP, KI, KD = -0.4, -5.0, -0.01
+G = lab_report_transfer_function()
+PLANT = ct.ss(G)
+
+# The report's G(s) = N s^2 / ((s - p)^2 (s^2 + a1 s + a0)), from its printed numbers.
+N, P_SERVO = get("plant.numerator").value, get("servo.pole").value
+A1, A0 = get("pendulum.a1").value, get("pendulum.a0").value
+
+
+def hand_plant(s):
+    return N * s**2 / ((s - P_SERVO) ** 2 * (s**2 + A1 * s + A0))
+
+
+def zoh(A, B, ts):
+    n = A.shape[0]
+    augmented = np.zeros((n + B.shape[1], n + B.shape[1]))
+    augmented[:n, :n], augmented[:n, n:] = A * ts, B * ts
+    exponential = expm(augmented)
+    return exponential[:n, :n], exponential[:n, n:]
+
+
+def test_discrete_loop_matches_the_hand_closed_loop():
+    # T = L/(1 + L), L = G_zoh(z) z^-n C(z); G_zoh from the exponential of the augmented matrix.
+    A, B, C = np.asarray(PLANT.A), np.asarray(PLANT.B), np.asarray(PLANT.C)
+    Ad, Bd = zoh(A, B, TS)
+    z = np.exp(1j * np.array([0.02, 0.08, 0.3, 1.0, 3.0]))
+    for pid, method, n in [
+        (PID(kp=KP), "tustin", 0),
+        (PID(kp=KP, ki=KI), "backward_diff", 6),
+        (PID(kp=KP, kd=KD, derivative_filter=0.01), "zoh", 3),
+    ]:
+        g = np.array([(C @ np.linalg.solve(zi * np.eye(4) - Ad, Bd))[0, 0] for zi in z])
+        c = np.asarray(pid.discretize(TS, method)(z), complex).ravel()
+        L = g * c * z ** (-n)
+        ours = np.asarray(discrete_loop(PLANT, pid.discretize(TS, method), n)(z), complex).ravel()
+        np.testing.assert_allclose(ours, L / (1 + L), rtol=1e-8)
+
+
+def hand_loop_matrix(b, a, n_delay):
+    """State matrix of the sampled loop ``e = -theta``, ``u[k] = sum b_i e[k-i] - sum a_i u[k-i]``,
+    applied ``n_delay`` samples later through a ZOH; built column by column from one step of the
+    loop."""
+    A, B, C = np.asarray(PLANT.A), np.asarray(PLANT.B), np.asarray(PLANT.C)[0]
+    Ad, Bd = zoh(A, B, TS)
+    Bd = Bd[:, 0]
+    m = len(a) - 1
+    b = np.concatenate([b, np.zeros(m + 1 - len(b))])
+    nx = len(A)
+
+    def one_step(v):
+        x, w, d = v[:nx], v[nx : nx + m], v[nx + m :]
+        e = -(C @ x)
+        u = b[0] * e + (w[0] if m else 0.0)  # transposed direct form II
+        w_next = [b[i + 1] * e - a[i + 1] * u + (w[i + 1] if i + 1 < m else 0.0) for i in range(m)]
+        applied, d_next = (d[0], np.append(d[1:], u)) if n_delay else (u, np.zeros(0))
+        return np.concatenate([Ad @ x + Bd * applied, w_next, d_next])
+
+    size = nx + m + n_delay
+    return np.column_stack([one_step(column) for column in np.eye(size)])
+
+
+def assert_same_poles(ours, expected, atol):
+    assert len(ours) == len(expected)
+    distance = np.abs(np.subtract.outer(ours, expected))
+    rows, cols = linear_sum_assignment(distance)
+    assert np.max(distance[rows, cols]) < atol
+
+
+# (controller, method, hand b, hand a): the hand coefficients of test_controllers.
+POLE_CASES = {
+    "P": (PID(kp=KP), "backward_diff", [KP], [1.0]),
+    "PI backward": (PID(kp=KP, ki=KI), "backward_diff", [-0.45, 0.4], [1.0, -1.0]),
+    "PD backward": (PID(kp=KP, kd=KD), "backward_diff", [-1.4, 1.0], [1.0, 0.0]),
+    "PD Tustin": (PID(kp=KP, kd=KD), "tustin", [-2.4, 1.6], [1.0, 1.0]),
+}
+
+
+@pytest.mark.parametrize("n_delay", [0, 6])
+@pytest.mark.parametrize("case", POLE_CASES)
+def test_discrete_loop_poles_equal_the_hand_loop(case, n_delay):
+    pid, method, b, a = POLE_CASES[case]
+    poles = discrete_loop_poles(PLANT, pid.discretize(TS, method), n_delay)
+    expected = np.linalg.eigvals(hand_loop_matrix(np.array(b), np.array(a), n_delay))
+    # Every mode, including the integrator the plant's zeros hide; near-double poles are only
+    # determined to ~sqrt(eps) relative.
+    assert_same_poles(poles, expected, atol=1e-6)
+    assert np.all(np.diff(np.abs(poles)) <= 1e-12)  # largest magnitude first
+
+
+@pytest.mark.parametrize("n_delay", [0, 6])
+def test_p_loop_is_stable(n_delay):
+    C = PID(kp=KP).discretize(TS, "backward_diff")
+    assert loop_stability(PLANT, C, n_delay) == "stable"
+    assert loop_is_stable(PLANT, C, n_delay)
+    assert np.max(np.abs(discrete_loop_poles(PLANT, C, n_delay))) < 1 - 1e-4
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_pi_loop_is_marginally_stable(method):
+    # The integrator's pole at z = 1 meets the plant's zeros at z = 1 (its two zeros at s = 0, and
+    # G_zoh(1) = G(0) = 0): a mode of u that theta does not see and that never decays.
+    C = PID(kp=KP, ki=KI).discretize(TS, method)
+    poles = discrete_loop_poles(PLANT, C)
+    assert np.min(np.abs(poles - 1.0)) < 1e-6
+    assert loop_stability(PLANT, C) == "marginally stable"
+    assert not loop_is_stable(PLANT, C)
+    others = poles[np.argsort(np.abs(poles - 1.0))][1:]
+    assert np.max(np.abs(others)) < 1 - 1e-3  # every other mode decays
+    assert loop_stability(PLANT, C, 6) == "marginally stable"
+
+
+def test_unfiltered_pd_tustin_is_unstable_near_minus_one():
+    C = PID(kp=KP, kd=KD).discretize(TS, "tustin")
+    poles = discrete_loop_poles(PLANT, C)
+    assert loop_stability(PLANT, C) == "unstable"
+    assert not loop_is_stable(PLANT, C)
+    largest = poles[0]
+    assert abs(largest) > 1 + 1e-6
+    assert abs(largest - (-1.0)) < 0.01  # the controller's own pole at -1, pushed just outside
+
+
+def test_unfiltered_pd_backward_is_stable():
+    C = PID(kp=KP, kd=KD).discretize(TS, "backward_diff")
+    assert loop_stability(PLANT, C) == "stable"
+    assert loop_is_stable(PLANT, C)
+
+
+def hand_loop(w):
+    return KP * hand_plant(1j * np.asarray(w, float))
+
+
+def hand_phase(w, delay):
+    """Continuous phase of ``-0.4 G(jw) e^{-jw delay}`` (rad).
+
+    ``-0.4 N > 0`` and ``(jw)^2 = -w^2`` give ``pi``; each servo factor ``jw - p`` has argument
+    ``atan(w/-p)``; the pendulum factor ``a0 - w^2 + j a1 w`` has ``atan2(a1 w, a0 - w^2)`` in (0,
+    pi).
+    """
+    w = np.asarray(w, float)
+    return np.pi - 2 * np.arctan(w / -P_SERVO) - np.arctan2(A1 * w, A0 - w**2) - w * delay
+
+
+def wrap_degrees(angle):
+    return (np.asarray(angle) + 180.0) % 360.0 - 180.0
+
+
+@pytest.fixture(scope="module")
+def crossings():
+    L = KP * G
+    return {0.0: loop_crossings(L, 0.0), 0.065: loop_crossings(L, 0.065)}
+
+
+def test_hand_loop_is_the_report_loop():
+    w = np.array([0.3, 3.0, 7.9, 20.0, 300.0])
+    np.testing.assert_allclose(
+        np.asarray((KP * G)(1j * w), complex).ravel(), hand_loop(w), rtol=1e-12
+    )
+    np.testing.assert_allclose(
+        np.exp(1j * hand_phase(w, 0.0)), hand_loop(w) / np.abs(hand_loop(w)), atol=1e-12
+    )
+
+
+@pytest.mark.parametrize("delay", [0.0, 0.065])
+def test_gain_crossovers_and_phase_margins(crossings, delay):
+    found = crossings[delay]
+    # |L| = 1 once below and once above the pendulum's resonance sqrt(a0) = 7.88 rad/s.
+    resonance = np.sqrt(A0)
+
+    def excess(w):
+        return np.log(np.abs(hand_loop(w)))
+
+    expected = [
+        brentq(excess, 0.1, resonance, xtol=1e-13),
+        brentq(excess, resonance, 1000.0, xtol=1e-13),
+    ]
+    np.testing.assert_allclose(found.gain_crossovers, expected, rtol=1e-6)
+    # The delay does not move them (|e^{-jw tau}| = 1), it only takes phase.
+    margins = wrap_degrees(180.0 + np.rad2deg(hand_phase(np.array(expected), delay)))
+    np.testing.assert_allclose(found.phase_margins, margins, rtol=0, atol=1e-4)
+    assert np.all((found.phase_margins > -180) & (found.phase_margins <= 180))
+
+
+def test_phase_margins_agree_with_stability_margins_without_delay(crossings):
+    found = crossings[0.0]
+    _, pm, _, _, wgc, _ = ct.stability_margins(KP * G, returnall=True)
+    order = np.argsort(wgc)
+    np.testing.assert_allclose(found.gain_crossovers, np.asarray(wgc)[order], rtol=1e-6)
+    np.testing.assert_allclose(found.phase_margins, np.asarray(pm)[order], rtol=0, atol=1e-4)
+    # Without the delay the phase only approaches -180 degrees: no phase crossover, no gain margin.
+    assert len(found.phase_crossovers) == 0 and len(found.gain_margins) == 0
+    assert np.all(hand_phase(np.logspace(-2, 3, 1001), 0.0) > -np.pi)
+
+
+def test_phase_crossovers_with_the_design_delay(crossings):
+    found = crossings[0.065]
+    w = found.phase_crossovers
+    assert len(w) > 0
+    # Every reported crossover has angle(L) - 0.065 w = -180 degrees, modulo 360 (here in rad, to
+    # 1e-6).
+    phase = np.angle(np.asarray((KP * G)(1j * w), complex).ravel()) - 0.065 * w
+    residual = (phase + np.pi + np.pi) % (2 * np.pi) - np.pi
+    np.testing.assert_allclose(residual, 0.0, atol=1e-6)
+    # And none is missing: the hand phase falls monotonically from ~pi, crossing -pi - 2 pi m once
+    # for each m with -pi - 2 pi m above its value at 1000 rad/s (the end of the search band).
+    levels = -np.pi - 2 * np.pi * np.arange(
+        0, int(np.floor((hand_phase(1000.0, 0.065) + np.pi) / (-2 * np.pi))) + 1
+    )
+    expected = [
+        brentq(lambda f, level=level: hand_phase(f, 0.065) - level, 0.01, 1000.0, xtol=1e-12)
+        for level in levels
+    ]
+    assert len(w) == len(expected) == 11
+    np.testing.assert_allclose(w, expected, rtol=1e-6)
+    # The first is the one that matters: about 19.9 rad/s, with gain margin 1/|L| there.
+    assert w[0] == pytest.approx(19.89, abs=0.01)
+    np.testing.assert_allclose(found.gain_margins, 1.0 / np.abs(hand_loop(w)), rtol=1e-6)
+
+
+# =========================================================================== actuator_limit_sweep
+FIRST_ORDER = ct.tf([1.0], [1.0, 1.0])
+
+
+def test_sweep_columns_and_rows():
+    sweep = actuator_limit_sweep(FIRST_ORDER, [0.5, 3.0, 10.0])
+    assert list(sweep.columns) == ["kp", "stable", "bandwidth", "su_peak"]
+    assert list(sweep["kp"]) == [0.5, 3.0, 10.0]
+    assert sweep["stable"].dtype == bool
+
+
+@pytest.mark.parametrize("kp", [3.0, 10.0, 50.0])
+def test_sweep_bandwidth_of_a_first_order_loop(kp):
+    # T = kp / (s + 1 + kp); |T(jw)| = 1/sqrt(2) at w^2 = 2 kp^2 - (1 + kp)^2. The bandwidth is the
+    # last grid frequency with |T| >= 1/sqrt(2), so it lies within one grid step below the exact
+    # value.
+    w = np.logspace(-1, 3, 4000)
+    exact = np.sqrt(2 * kp**2 - (1 + kp) ** 2)
+    sweep = actuator_limit_sweep(FIRST_ORDER, [kp], frequencies=w)
+    bandwidth = sweep["bandwidth"].iloc[0]
+    step = exact * (w[1] / w[0] - 1)
+    assert exact - step <= bandwidth <= exact + 1e-12
+    assert bool(sweep["stable"].iloc[0])
+
+
+def test_sweep_bandwidth_is_nan_when_T_never_reaches_minus_3_db():
+    # kp = 1: |T| <= 1/2 at every frequency (absolute -3 dB is never reached).
+    sweep = actuator_limit_sweep(FIRST_ORDER, [1.0])
+    assert np.isnan(sweep["bandwidth"].iloc[0])
+
+
+@pytest.mark.parametrize("kp", [0.5, 3.0, 10.0])
+def test_sweep_su_peak_positive_gain(kp):
+    # |S_u| = kp |jw + 1| / |jw + 1 + kp| grows with w towards kp: the peak is at the top of the
+    # grid.
+    w = np.logspace(-1, 3, 4000)
+    top = w[-1]
+    expected = kp * np.sqrt((top**2 + 1) / (top**2 + (1 + kp) ** 2))
+    su_peak = actuator_limit_sweep(FIRST_ORDER, [kp], frequencies=w)["su_peak"].iloc[0]
+    assert su_peak == pytest.approx(expected, rel=1e-12)
+    assert su_peak == pytest.approx(kp, rel=1e-4)
+
+
+def test_sweep_su_peak_negative_gain_and_stability():
+    # kp = -0.5: |S_u| = 0.5 |jw + 1| / |jw + 0.5| decreases with w: the peak is at the bottom of
+    # the grid.
+    w = np.logspace(-1, 3, 400)
+    sweep = actuator_limit_sweep(FIRST_ORDER, [-0.5, -2.0], frequencies=w)
+    assert sweep["su_peak"].iloc[0] == pytest.approx(
+        0.5 * np.sqrt((0.01 + 1) / (0.01 + 0.25)), rel=1e-12
+    )
+    # Closed-loop pole s = -1 - kp: stable for kp > -1.
+    assert list(sweep["stable"]) == [True, False]
+
+
+def _critical_gain(delay: float) -> tuple[float, float]:
+    """Gain and frequency at which 1/(s+1) e^{-s delay} under proportional feedback loses
+    stability."""
+    w180 = brentq(lambda w: np.arctan(w) + w * delay - np.pi, 1e-6, np.pi / delay)
+    return float(np.hypot(1.0, w180)), float(w180)
+
+
+def test_sweep_delay_makes_a_large_gain_unstable():
+    delay = 0.1
+    critical, _ = _critical_gain(delay)
+    sweep = actuator_limit_sweep(FIRST_ORDER, [0.9 * critical, 1.1 * critical, 50.0], delay=delay)
+    assert list(sweep["stable"]) == [True, False, False]
+    # Without the delay every positive gain is stable.
+    assert actuator_limit_sweep(FIRST_ORDER, [1.1 * critical, 50.0])["stable"].all()
+
+
+def test_sweep_frequency_response_includes_the_exact_delay():
+    # |S_u| at chosen frequencies: kp / |1 + kp e^{-jw tau} / (1 + jw)|, by hand.
+    delay, kp = 0.1, 5.0
+    for w0 in (1.0, 8.0, 14.0):
+        expected = kp / abs(1 + kp * np.exp(-1j * w0 * delay) / (1 + 1j * w0))
+        got = actuator_limit_sweep(FIRST_ORDER, [kp], delay=delay, frequencies=[w0])[
+            "su_peak"
+        ].iloc[0]
+        assert got == pytest.approx(expected, rel=1e-12)
+    # The delay matters: e^{+jw tau} (the wrong sign) gives a different magnitude at 14 rad/s.
+    wrong = kp / abs(1 + kp * np.exp(1j * 14.0 * delay) / (1 + 14j))
+    got = actuator_limit_sweep(FIRST_ORDER, [kp], delay=delay, frequencies=[14.0])["su_peak"].iloc[
+        0
+    ]
+    assert abs(got - wrong) > 0.1 * wrong
+
+
+def test_sweep_su_peak_grows_near_the_stability_limit():
+    delay = 0.1
+    critical, w180 = _critical_gain(delay)
+    w = np.logspace(-1, 3, 4000)
+    peaks = actuator_limit_sweep(
+        FIRST_ORDER, [0.5 * critical, 0.9 * critical, 0.99 * critical], delay=delay, frequencies=w
+    )["su_peak"]
+    assert np.all(np.diff(peaks) > 0)
+    # Near the critical gain |1 + L| -> 0 at w180: |S_u| ~ kp / (1 - kp / critical).
+    assert peaks.iloc[-1] > 20 * critical

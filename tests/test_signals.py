@@ -1,0 +1,175 @@
+"""Features of sampled signals (:mod:`pendulab.signals`) against closed forms.
+
+Extrema of ``e^{-sigma t} cos(wd t)`` are at ``wd t = k pi - atan(sigma / wd)`` with magnitude
+``(wd / wn) e^{-sigma t}``; a first-order step enters a band of ``b`` at ``tau ln(1 / b)``; a
+critically damped step at ``x / omega`` with ``(1 + x) e^{-x} = b``; linear interpolation is
+exact on piecewise-linear data.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from scipy.optimize import brentq
+
+from pendulab.signals import (
+    count_oscillations,
+    crossing_indices,
+    extrema,
+    level_crossings,
+    peak_envelope,
+    rest_value,
+    settling_time,
+)
+
+
+def damped_cosine(t, zeta, wn, amplitude=1.0):
+    sigma, wd = zeta * wn, wn * np.sqrt(1 - zeta**2)
+    return amplitude * np.exp(-sigma * t) * np.cos(wd * t)
+
+
+def test_extrema_of_a_damped_cosine():
+    zeta, wn, dt = 0.02, 5.0, 0.001
+    sigma, wd = zeta * wn, wn * np.sqrt(1 - zeta**2)
+    t = np.arange(0.0, 15.0, dt)
+    times, values = extrema(t, damped_cosine(t, zeta, wn))
+    # Every extremum of a complete lobe, in order: k = 1, 2, ... (the first lobe, cut by t = 0,
+    # and the last, cut by the end of the record, are dropped).
+    k = np.arange(1, len(times) + 1)
+    expected_times = (k * np.pi - np.arctan(sigma / wd)) / wd
+    np.testing.assert_allclose(times, expected_times, rtol=0, atol=dt)
+    # The sampled extremum is within dt/2 of the true one: relative error <= (wd dt / 2)^2 / 2 =
+    # 3e-6.
+    exact_values = (-1.0) ** k * (wd / wn) * np.exp(-sigma * expected_times)
+    np.testing.assert_allclose(values, exact_values, rtol=5e-6)
+    # 15 s hold 15 wd / pi = 23.9 half periods; the extrema k = 1 .. 23 fall inside the record.
+    assert len(times) == 23
+
+
+def test_extrema_without_two_zero_crossings_is_empty():
+    t = np.arange(0.0, 2.0, 0.01)
+    for x in (np.exp(-t), np.cos(np.pi * t / 2.0 / 1.5)):  # no crossing, one crossing
+        times, values = extrema(t, x)
+        assert len(times) == len(values) == 0
+
+
+@pytest.mark.parametrize("offset", [0.0, 0.05, -0.3])
+def test_rest_value_of_an_offset_damped_sinusoid(offset):
+    # Three consecutive extrema of c + e^{-sigma t}(...) are geometric about c: c is exact up to
+    # the sampling of the extrema (dt = 1 ms: relative error ~ (wd dt)^2 / 2 ~ 1e-5 of the swing).
+    zeta, wn, dt = 0.03, 6.0, 0.001
+    t = np.arange(0.0, 8.0, dt)  # ends mid-swing: the median of the last tenth is not the rest
+    x = offset + 0.2 * damped_cosine(t, zeta, wn)
+    tail_median = np.median(x[-len(x) // 10 :])
+    assert abs(tail_median - offset) > 1e-3
+    assert rest_value(t, x) == pytest.approx(offset, abs=2e-6)
+
+
+def test_rest_value_falls_back_to_the_tail_without_three_extrema():
+    t = np.arange(0.0, 3.0, 0.01)
+    x = 0.4 + np.exp(-t)
+    assert rest_value(t, x) == pytest.approx(np.median(x[-30:]), rel=1e-15)
+
+
+def test_peak_envelope_of_a_damped_cosine():
+    zeta, wn, dt = 0.01, 2 * np.pi, 0.001
+    t = np.arange(0.0, 20.0, dt)
+    sigma, wd = zeta * wn, wn * np.sqrt(1 - zeta**2)
+    times, peaks = peak_envelope(t, damped_cosine(t, zeta, wn))
+    assert len(times) == len(peaks)
+    # One peak per half period (the first half-swing before the first crossing is not counted).
+    assert 36 <= len(times) <= 40
+    np.testing.assert_allclose(np.diff(times), np.pi / wd, atol=1.5 * dt)
+    assert np.all(np.diff(peaks) < 0)
+    # Extrema of e^-sigma t cos(wd t): |x| = cos(phi) e^(-sigma t), phi = atan(sigma / wd),
+    # cos(phi) = wd / wn.
+    np.testing.assert_allclose(peaks, (wd / wn) * np.exp(-sigma * times), rtol=1e-3)
+
+
+def test_peak_envelope_ignores_crossings_closer_than_three_samples():
+    # A three-sample glitch through zero in the middle of a half-swing makes crossings one sample
+    # apart; those tiny segments must not count as half-swings with a peak of 1e-4.
+    t = np.arange(
+        0.0, 10.0, 0.01
+    )  # whole periods, so the rest value (median of the last tenth) is 0
+    x = np.cos(2 * np.pi * t)
+    x[100:103] = [-1e-4, 1e-4, -1e-4]
+    times, peaks = peak_envelope(t, x)
+    assert len(peaks) >= 6
+    assert np.all(peaks > 0.5)
+
+
+@pytest.mark.parametrize("band", [0.02, 0.05])
+def test_settling_time_of_a_first_order_step(band):
+    # y = A (1 - e^{-t/tau}) leaves the band |y - A| <= band A for the last time at tau ln(1/band);
+    # the result is the first sample after that, measured from the step.
+    tau, dt, start, amplitude = 0.3, 0.001, 0.5, -2.0
+    t = np.arange(0.0, 12.0, dt)
+    elapsed = np.clip(t - start, 0.0, None)
+    y = amplitude * (1.0 - np.exp(-elapsed / tau))
+    exact = tau * np.log(1.0 / band)
+    assert exact <= settling_time(t, y, start, band, smoothing=1) <= exact + dt
+    # The running median does not move a smooth monotone response.
+    assert settling_time(t, y, start, band) == settling_time(t, y, start, band, smoothing=1)
+
+
+@pytest.mark.parametrize("omega", [4.0, 15.0])
+def test_settling_time_of_a_critically_damped_step_gives_the_settling_constant(omega):
+    # The 2 % settling time of omega^2 / (s + omega)^2, measured, against the root of
+    # (1 + x) e^{-x} = 0.02 found here by bisection, independently of the package's Lambert W.
+    dt = 1e-4
+    t = np.arange(0.0, 40.0 / omega, dt)
+    y = 1.0 - (1.0 + omega * t) * np.exp(-omega * t)
+    x = brentq(lambda x: (1 + x) * np.exp(-x) - 0.02, 1.0, 20.0, xtol=1e-14)
+    assert x == pytest.approx(5.8339, abs=1e-4)
+    measured = settling_time(t, y, 0.0, 0.02, smoothing=1)
+    assert measured == pytest.approx(x / omega, abs=dt)
+
+
+def test_settling_time_ignores_single_sample_spikes():
+    t = np.arange(0.0, 5.0, 0.01)
+    y = 1.0 - np.exp(-t / 0.1)
+    spiked = y.copy()
+    spiked[300] += 0.5  # one bad sample at 3 s
+    assert settling_time(t, spiked, 0.0, smoothing=1) == pytest.approx(3.01)
+    assert settling_time(t, spiked, 0.0) == settling_time(t, y, 0.0)
+
+
+def test_settling_time_needs_samples_after_the_start():
+    with pytest.raises(ValueError, match="no samples after"):
+        settling_time(np.arange(10) * 0.1, np.ones(10), 5.0)
+
+
+def test_level_crossings_are_exact_on_piecewise_linear_data():
+    x = np.array([0.0, 1.0, 2.0, 3.0, 4.0])
+    values = np.array([0.0, 2.0, -2.0, -1.0, 3.0])
+    # Level 1: up through it at 0.5, down at 1.25, up at 3.5.
+    np.testing.assert_allclose(
+        level_crossings(x, values, 1.0, log_x=False), [0.5, 1.25, 3.5], rtol=1e-15
+    )
+    assert len(level_crossings(x, values, 10.0, log_x=False)) == 0
+
+
+def test_level_crossings_interpolate_in_log_frequency():
+    # values = log10(w) is linear in log(w): the crossing of level L is exactly 10^L.
+    w = np.logspace(-2, 3, 11)
+    np.testing.assert_allclose(level_crossings(w, np.log10(w), 0.3), [10**0.3], rtol=1e-12)
+    # In linear x the same data give a different (interpolated) abscissa.
+    linear = level_crossings(w, np.log10(w), 0.3, log_x=False)
+    assert abs(linear[0] - 10**0.3) > 0.1
+
+
+def test_crossing_indices_and_count_oscillations_with_hysteresis():
+    t = np.arange(0.0, 10.0, 0.01)
+    x = np.cos(2 * np.pi * t)  # crosses 0 at 0.25, 0.75, ...: 20 crossings in 10 s
+    indices = crossing_indices(x)
+    assert count_oscillations(x) == len(indices) == 20
+    # The first sample past each crossing, outside the +/- 0.1 band: cos(2 pi t) = -/+0.1 past k/2
+    # + 1/4.
+    first = 0.25 + np.arcsin(0.1) / (2 * np.pi)
+    np.testing.assert_allclose(t[indices[0]], np.ceil(first / 0.01 - 1e-9) * 0.01, atol=1e-12)
+    # Noise of 5 % of the swing about zero does not add crossings: the band is 10 %.
+    rng = np.random.default_rng(4)
+    noisy = x + rng.uniform(-0.05, 0.05, x.size)
+    assert count_oscillations(noisy) == 20
+    assert count_oscillations(np.zeros(50)) == 0
