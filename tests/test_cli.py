@@ -286,11 +286,14 @@ def test_reversed_servo_does_not_crash(tmp_path, capsys):
     t, u, phi = _servo_rows()
     path = tmp_path / "reversed.csv"
     path.write_text("t,u,phi\n" + _rows(t, u, -phi))
-    code = main(["identify", "servo", str(path)])  # must not raise
+    code = main(["identify", "servo", str(path), "--json"])  # must not raise
     captured = capsys.readouterr()
-    assert code in (0, 2)
-    if code == 2:
-        assert_one_error_line(captured.err, path)
+    assert code == 0 and captured.err == ""
+    critical = json.loads(captured.out)["critical"]
+    # A potentiometer wired the other way: the same servo with a negative gain (noise-free
+    # synthetic step: pole -12 rad/s and dead time 0.03 s recovered to 3e-9 relative).
+    assert critical["dc_gain"] == pytest.approx(-1.0, rel=1e-6)
+    assert critical["pole"] == pytest.approx(-12.0, rel=1e-6)
 
 
 def test_pendulum_at_rest_is_rejected(tmp_path, capsys):

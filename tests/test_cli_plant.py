@@ -72,7 +72,6 @@ def test_plant_json_with_ar_reproduces_the_report(capsys, pendulum, flag):
     truth = {e.name: e.delay for e in REFERENCE_EXPERIMENTS if e.kind == "plant"}
     for s, label in zip(steps, LABELS, strict=True):
         assert set(s) == {"source", "delay", "gain"}
-        assert 0.0 <= s["delay"] <= 0.15
         assert s["delay"] == pytest.approx(truth[f"plant_step_{label}"], abs=0.015)
         assert s["gain"] == pytest.approx(PUBLISHED_K, rel=0.15)
 

@@ -128,3 +128,20 @@ def test_settling_time_rule_on_a_double_pole():
     other = fit_settling_time_rule(recording, rule_constant=SETTLING_X)
     assert other.settling_time == rule.settling_time
     assert other.pole == pytest.approx(rule.pole_exact, rel=1e-12)
+
+
+def test_dead_time_bound_is_a_parameter():
+    """A 0.7 s dead time is found once ``max_delay`` allows it.
+
+    The old fit had the search (starts at 0 to 0.15 s, upper bound 0.5 s)
+    built in and stopped at 0.5 s on this recording. Measured with
+    ``max_delay=1``: 0.70009 s (truth 0.7 s), pole -13.994 (truth -14).
+    """
+    recording = servo_recording(-14.0, 1.1, 0.7, 0.01, np.pi / 6, duration=4.0)
+    default = fit_critically_damped_step(recording, "phi")
+    assert default.delay == pytest.approx(0.5)  # at the default bound: the default is documented
+    wide = fit_critically_damped_step(
+        recording, "phi", delay_starts=np.linspace(0.0, 1.0, 11), max_delay=1.0
+    )
+    assert wide.delay == pytest.approx(0.7, abs=3 * 0.0009)
+    assert wide.pole == pytest.approx(-14.0, rel=3 * 0.0004)
