@@ -1,7 +1,4 @@
-"""Every public result type has ``to_dict()`` returning plain, JSON-serializable data.
-
-(:class:`~pendulab.identification.DampedSinusoidFit` is tested with its own module.)
-"""
+"""Every public result type has ``to_dict()`` returning plain, JSON-serializable data."""
 
 from __future__ import annotations
 
@@ -11,7 +8,15 @@ import numpy as np
 import pytest
 from helpers import pendulum_recording, plant_recordings, servo_recording, white_noise_imu
 
-from pendulab.identification import CriticallyDampedFit, SettlingTimeFit, TwoPoleFit
+from pendulab.identification import (
+    AmplitudeDamping,
+    CriticallyDampedFit,
+    DampedSinusoidFit,
+    SettlingTimeFit,
+    TwoPoleFit,
+    fit_amplitude_damping,
+    local_damping,
+)
 from pendulab.published import lab_report_transfer_function
 from pendulab.sensors import Potentiometer
 from pendulab.servo_pendulum import (
@@ -52,7 +57,10 @@ def results():
     plant = identify_plant(
         plant_recordings(truth, [(0.05, 0.03)], duration=4.0), 144.0, -12.0, 6.0, 0.03
     )
+    release = pendulum_recording(6.0, 0.03, 0.01, angle=0.3, duration=20.0)
     return {
+        "DampedSinusoidFit": pendulum.fit,
+        "AmplitudeDamping": fit_amplitude_damping(local_damping(release.t, release["theta"])),
         "TwoPoleFit": TwoPoleFit(gain=100.0, beta=15.0, alpha=110.0, rms_error=1e-3),
         "CriticallyDampedFit": CriticallyDampedFit(
             pole=-12.0, dc_gain=1.0, delay=0.03, rms_error=1e-3
@@ -71,6 +79,8 @@ def results():
 
 
 TYPES = {
+    "DampedSinusoidFit": DampedSinusoidFit,
+    "AmplitudeDamping": AmplitudeDamping,
     "TwoPoleFit": TwoPoleFit,
     "CriticallyDampedFit": CriticallyDampedFit,
     "SettlingTimeFit": SettlingTimeFit,
