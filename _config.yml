@@ -45,6 +45,8 @@ sphinx:
     nb_execution_raise_on_error: true
     nb_execution_show_tb: true
     nb_merge_streams: true
+    # Markdown outputs (the published-vs-reproduced tables) are parsed as MyST: numbered, captioned tables.
+    nb_render_markdown_format: myst
     numfig: true
     math_numfig: true
     numfig_secnum_depth: 1

@@ -28,6 +28,7 @@ LAYERS = {
     "controllers": 0,
     "sensors": 0,
     "plotting": 0,
+    "display": 0,
     "published": 0,
     # generic methods
     "identification": 1,

@@ -17,10 +17,12 @@ from pendulab.published import (
     LAB_REPORT,
     THESIS,
     VALUES,
+    Row,
     claims_table,
     comparison_table,
     consistency_checks,
     consistency_table,
+    format_value,
     get,
     lab_report_state_space,
     lab_report_transfer_function,
@@ -32,15 +34,16 @@ def value(key):
     return get(key).value
 
 
-def check(key):
+def check(key, index=0):
     matches = [c for c in consistency_checks() if c.key == key]
-    assert len(matches) == 1, key
-    return matches[0]
+    assert matches, key
+    return matches[index]
 
 
 # --------------------------------------------------------------------------- registry
 def test_keys_are_unique_and_entries_well_formed():
-    assert len(VALUES) == len(published._ENTRIES)  # no key defined twice (the dict would hide it)
+    # No key defined twice (the dict would hide it).
+    assert len(VALUES) == len(published.lab_report._ENTRIES)
     for key, entry in VALUES.items():
         assert entry.key == key
         assert entry.document in (LAB_REPORT, THESIS)
@@ -74,34 +77,65 @@ def test_relative_difference_basics():
 
 # --------------------------------------------------------------------------- comparison table
 def test_comparison_table_statuses():
-    c1 = get("pendulum.ar_c1")
-    pole = get("servo.pole")
+    c1 = get("pendulum.ar_c1")  # calibrated: a match is by construction
+    pole = get("servo.free_pole_real")  # not calibrated
     rows = [
         ("pendulum.ar_c1", c1.value * (1 + 0.5 * c1.tolerance)),  # within tolerance
         ("pendulum.ar_c1", c1.value * (1 + 2.0 * c1.tolerance), "noise biases least squares"),
-        ("servo.pole", pole.value * (1 + 3.0 * pole.tolerance)),  # outside, no reason given
-        ("servo.pole", pole.value, "a reason that is not needed"),
+        ("servo.free_pole_real", pole.value * (1 + 3.0 * pole.tolerance)),  # no reason given
+        ("servo.free_pole_real", pole.value, "a note a reader must see"),
+        Row("servo.free_pole_real", pole.value, "the document disagrees", status="inconsistent"),
     ]
-    table = comparison_table(rows)
-    assert list(table["status"]) == [
-        "reproduced",
-        "differs: noise biases least squares",
-        "differs: unexplained",
-        "reproduced",
+    table = comparison_table(rows, label="tbl-test", caption="A test.")
+    frame = table.frame
+    assert list(frame["status"]) == [
+        "by construction ¹",
+        "differs ²",
+        "differs ³",
+        "reproduced ⁴",
+        "inconsistent ⁵",
     ]
-    expected_percent = [50 * c1.tolerance, 200 * c1.tolerance, 300 * pole.tolerance, 0.0]
-    np.testing.assert_allclose(table["difference (%)"], expected_percent, atol=0.006)
-    assert list(table["section"]) == ["§2.2.1", "§2.2.1", "§2.3.1", "§2.3.1"]
-    assert list(table["quantity"])[2] == pole.description
-    assert set(table.columns) >= {
+    assert table.notes[1:] == [
+        "noise biases least squares",
+        "unexplained: no reason given",
+        "a note a reader must see",
+        "the document disagrees",
+    ]
+    assert "calibrated" in table.notes[0]
+    assert list(frame["§"]) == ["§2.2.1"] * 2 + ["§2.3.1"] * 3
+    assert list(frame.columns) == [
         "quantity",
-        "section",
+        "§",
         "published",
-        "reproduced",
+        "ours",
         "unit",
-        "difference (%)",
+        "tolerance",
         "status",
-    }
+    ]
+    assert list(frame["tolerance"])[:2] == ["±0.5 %", "±0.5 %"]
+    # Ours is rounded to one digit more than the report prints (4 decimals for -8.9646).
+    assert list(frame["ours"])[3] == "−8.96460"
+    markdown = table.to_markdown()
+    assert markdown.startswith(":::{table} A test.\n:name: tbl-test")
+    assert "| **−8.96460** |" in markdown and "⁵ the document disagrees" in markdown
+
+
+def test_a_note_is_written_once():
+    rows = [("servo.free_beta", 1.0, "same reason"), ("servo.free_alpha", 1.0, "same reason")]
+    table = comparison_table(rows)
+    assert table.notes == ["same reason"]
+    assert list(table.frame["status"]) == ["differs ¹", "differs ¹"]
+
+
+def test_unknown_status_is_refused():
+    with pytest.raises(ValueError, match="unknown status"):
+        Row("servo.pole", 1.0, status="close enough")
+
+
+def test_no_negative_zero_and_unicode_minus():
+    assert format_value(-0.00004, 4) == "0.0000"
+    assert format_value(-1.5, 1) == "−1.5"
+    assert format_value(0.5 - 0.25j, 2) == "0.50 − 0.25j"
 
 
 def test_comparison_table_complex_value():
@@ -109,8 +143,8 @@ def test_comparison_table_complex_value():
         [("pendulum.discrete_pole", 0.9951 + 0.0786j), ("pendulum.discrete_pole", 0.95 + 0.0785j)]
     )
     # |0.0001j| / |0.9951 + 0.0785j| = 1e-4 / 0.99819 is within 1 %; 0.0451 / 0.99819 is not.
-    assert list(table["status"]) == ["reproduced", "differs: unexplained"]
-    assert "j" in table["published"][0]
+    assert [s.split()[0] for s in table.frame["status"]] == ["by", "differs"]
+    assert table.frame["published"][0] == "0.9951 + 0.0785j"
 
 
 def test_comparison_table_unknown_key():
@@ -122,7 +156,7 @@ def test_comparison_table_unknown_key():
 def test_servo_pole_does_not_follow_from_settling_time():
     ts = value("servo.settling_time")
     c = check("servo.pole")
-    assert c.recomputed == pytest.approx(-4.0 / 1.3025, rel=1e-12)
+    assert c.recomputed == pytest.approx(-4.0 / ts, rel=1e-12)
     assert round(c.recomputed, 3) == -3.071
     assert not c.consistent
     assert "-3.071" in c.finding
@@ -209,11 +243,29 @@ def test_consistency_table_status():
     table = consistency_table()
     checks = consistency_checks()
     assert len(table) == len(checks)
-    for status, c in zip(table["status"], checks, strict=False):
-        if c.consistent:
-            assert status == "consistent"
-        else:
-            assert status == f"inconsistent: {c.finding}"
+    for status, c in zip(table.frame["status"], checks, strict=True):
+        word, marker = status.rsplit(" ", 1)
+        assert word == ("consistent" if c.consistent else "inconsistent")
+        assert table.notes[
+            int(marker.translate(str.maketrans("⁰¹²³⁴⁵⁶⁷⁸⁹", "0123456789"))) - 1
+        ] == (c.finding)
+
+
+def test_settling_time_hypothesis_explains_the_published_pole():
+    """4 / (1.3025 - 1.03) = 14.6789: t_s from the recording's start, less the step and delay."""
+    c = check("servo.pole", 1)
+    assert c.recomputed == pytest.approx(-4 / 0.2725, rel=1e-12)
+    assert c.consistent and abs(c.recomputed / value("servo.pole") - 1) < 2e-5
+
+
+def test_ghat_sign_is_inconsistent_and_section_3_1_rows_only_invert_tau():
+    assert not check("control.ghat_numerator").consistent
+    assert check("limits.pade_validity").recomputed == pytest.approx(1 / 0.065, rel=1e-12)
+    assert check("limits.pade_validity").consistent
+    assert check("limits.crossover_30deg").recomputed == pytest.approx(
+        math.radians(30) / 0.065, rel=1e-12
+    )
+    assert not check("table1.header_window").consistent
 
 
 def test_lab_report_transfer_function():
@@ -239,11 +291,11 @@ def test_claims_table_statuses():
         ("pi.u_ramps", "sim", None),
     ]
     table = claims_table(rows)
-    assert list(table.columns) == ["claim", "section", "our evidence", "status"]
-    assert list(table["status"]) == ["reproduced", "does not hold", "partly"]
-    assert list(table["our evidence"]) == ["poles", "algebra", "sim"]
-    assert list(table["claim"]) == [CLAIMS[k].text for k, _, _ in rows]
-    assert list(table["section"]) == ["§3.3", "§3.5", "§3.4.1"]
+    assert list(table.columns) == ["claim", "§", "status"]
+    assert list(table.frame["status"]) == ["reproduced ¹", "does not hold ²", "partly ³"]
+    assert table.notes == ["poles", "algebra", "sim"]
+    assert list(table.frame["claim"]) == [CLAIMS[k].text for k, _, _ in rows]
+    assert list(table.frame["§"]) == ["§3.3", "§3.5", "§3.4.1"]
 
 
 def test_claims_table_empty_and_unknown_key():
@@ -303,12 +355,9 @@ def test_lab_report_state_space_poles_and_transfer_function():
 
 
 def test_comparison_table_method_column_is_blank_where_a_row_gives_none():
-    from pendulab.published import comparison_table
-
     table = comparison_table(
         [("servo.pole", -14.6789, None, "critically damped fit"), ("servo.gain", 240.9646)]
     )
-    assert list(table["method"]) == ["critically damped fit", ""]
-    assert list(table["status"]) == ["reproduced", "reproduced"]
+    assert list(table.frame["method"]) == ["critically damped fit", ""]
     # Without any method the column is absent.
     assert "method" not in comparison_table([("servo.gain", 240.9646)]).columns

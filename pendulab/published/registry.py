@@ -1,0 +1,38 @@
+"""Every published value and claim of both documents, looked up by key."""
+
+from __future__ import annotations
+
+from . import lab_report
+from .values import PublishedClaim, PublishedValue
+
+__all__ = ["VALUES", "CLAIMS", "get"]
+
+#: Every published value, by key (the thesis' values join when its chapters land).
+VALUES: dict[str, PublishedValue] = {**lab_report.VALUES}
+
+#: Every published claim, by key.
+CLAIMS: dict[str, PublishedClaim] = {**lab_report.CLAIMS}
+
+
+def get(key: str) -> PublishedValue:
+    """The published value with this key.
+
+    Parameters
+    ----------
+    key : str
+        Identifier of the value, e.g. ``"pendulum.ar_c1"`` (a key of :data:`VALUES`).
+
+    Returns
+    -------
+    PublishedValue
+        The number as the document states it, with its unit and source.
+
+    Raises
+    ------
+    KeyError
+        If no published value has this key; the message names the key.
+    """
+    try:
+        return VALUES[key]
+    except KeyError:
+        raise KeyError(f"no published value {key!r}") from None

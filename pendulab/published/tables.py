@@ -1,0 +1,322 @@
+"""Published-vs-reproduced tables in the book's one compact form.
+
+Every table has the same columns, a status word from
+:data:`~pendulab.published.values.STATUSES`, and each reason written once, as
+a numbered note under the table. In a notebook the table renders as a
+numbered, captioned MyST table (``:name:`` makes it a target for
+``{numref}``); our values are bold, because they are computed.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import pandas as pd
+
+from .registry import CLAIMS, get
+from .values import STATUSES, relative_difference
+
+__all__ = ["Row", "PublishedTable", "comparison_table", "consistency_table", "claims_table"]
+
+_SUPERSCRIPTS = str.maketrans("0123456789", "⁰¹²³⁴⁵⁶⁷⁸⁹")
+
+
+def _unit(unit: str) -> str:
+    """``1/s^2`` as ``1/s²``."""
+    out = []
+    i = 0
+    while i < len(unit):
+        if unit[i] == "^" and i + 1 < len(unit) and unit[i + 1] in "23":
+            out.append("²" if unit[i + 1] == "2" else "³")
+            i += 2
+        else:
+            out.append(unit[i])
+            i += 1
+    return "".join(out)
+
+
+def _number(value: float, decimals: int) -> str:
+    """Fixed-point with a Unicode minus and no negative zero."""
+    text = f"{float(value):.{max(decimals, 0)}f}"
+    if set(text.lstrip("-")) <= set("0."):
+        text = text.lstrip("-")
+    return text.replace("-", "−")
+
+
+def format_value(value: float | complex, decimals: int) -> str:
+    """A real or complex number as the book prints it, e.g. ``0.9951 + 0.0785j``.
+
+    Parameters
+    ----------
+    value : float or complex
+        The number.
+    decimals : int
+        Decimal places.
+
+    Returns
+    -------
+    str
+        Fixed-point text with Unicode minus signs and no negative zero.
+    """
+    value = complex(value)
+    if value.imag == 0:
+        return _number(value.real, decimals)
+    sign = "+" if value.imag >= 0 else "−"
+    return f"{_number(value.real, decimals)} {sign} {_number(abs(value.imag), decimals)}j"
+
+
+@dataclass(frozen=True)
+class Row:
+    """One published number and ours.
+
+    Attributes
+    ----------
+    key : str
+        The published value's key.
+    ours : float or complex
+        The reproduced value, in the published unit.
+    note : str, optional
+        Why they differ (one sentence), or anything a reader must know.
+    method : str, optional
+        How ours was obtained, when one quantity is reproduced several ways.
+    status : str, optional
+        A status word of :data:`STATUSES` that overrides the computed one
+        (e.g. ``"inconsistent"``).
+    """
+
+    key: str
+    ours: float | complex
+    note: str | None = None
+    method: str | None = None
+    status: str | None = None
+
+    def __post_init__(self):
+        if self.status is not None and self.status not in STATUSES:
+            raise ValueError(
+                f"unknown status {self.status!r}; expected one of {', '.join(STATUSES)}"
+            )
+
+
+@dataclass(frozen=True)
+class PublishedTable:
+    """A table of published numbers beside ours, with its notes.
+
+    Attributes
+    ----------
+    frame : pandas.DataFrame
+        The rows, as plain text (no markup).
+    notes : list of str
+        The distinct notes, numbered from 1 in the order they are first used.
+    label : str or None
+        The MyST target name (``{numref}`` it), or None for an unnumbered table.
+    caption : str
+        The caption (MyST markup allowed).
+    bold : tuple of str
+        The columns holding our (computed) values, shown bold.
+    """
+
+    frame: pd.DataFrame
+    notes: list[str] = field(default_factory=list)
+    label: str | None = None
+    caption: str = ""
+    bold: tuple[str, ...] = ()
+
+    @property
+    def columns(self):
+        """The frame's columns."""
+        return self.frame.columns
+
+    def __len__(self) -> int:
+        return len(self.frame)
+
+    def __repr__(self) -> str:
+        text = self.frame.to_string(index=False) if len(self.frame) else "(no rows)"
+        notes = [f"{i}. {note}" for i, note in enumerate(self.notes, start=1)]
+        return "\n".join([text, *notes])
+
+    def to_markdown(self) -> str:
+        """The table as MyST Markdown: a captioned ``{table}`` and its notes.
+
+        Returns
+        -------
+        str
+        """
+        columns = list(self.frame.columns)
+
+        def cell(column, value):
+            text = str(value).replace("|", "\\|")
+            return f"**{text}**" if column in self.bold and text else text
+
+        lines = ["| " + " | ".join(columns) + " |", "|" + "---|" * len(columns)]
+        for _, row in self.frame.iterrows():
+            lines.append("| " + " | ".join(cell(c, row[c]) for c in columns) + " |")
+        body = "\n".join(lines)
+        if self.label:
+            body = (
+                f":::{{table}} {self.caption}\n:name: {self.label}\n:align: center\n\n{body}\n:::"
+            )
+        elif self.caption:
+            body = f"{self.caption}\n\n{body}"
+        if self.notes:
+            notes = [f"{str(i).translate(_SUPERSCRIPTS)} {n}" for i, n in enumerate(self.notes, 1)]
+            body += "\n\n" + " \\\n".join(notes)
+        return body
+
+    def _repr_markdown_(self) -> str:
+        return self.to_markdown()
+
+
+class _Notes:
+    def __init__(self):
+        self.notes: list[str] = []
+
+    def mark(self, note: str | None) -> str:
+        if not note:
+            return ""
+        if note not in self.notes:
+            self.notes.append(note)
+        return str(self.notes.index(note) + 1).translate(_SUPERSCRIPTS)
+
+
+def _as_row(row) -> Row:
+    if isinstance(row, Row):
+        return row
+    key, ours, *rest = row
+    note = rest[0] if rest else None
+    method = rest[1] if len(rest) > 1 else None
+    return Row(key, ours, note, method)
+
+
+def comparison_table(rows, *, label: str | None = None, caption: str = "") -> PublishedTable:
+    """Published vs reproduced, one row per published number.
+
+    A row within the value's tolerance is "reproduced", or "by construction"
+    if the synthetic truth was calibrated to it; outside it is "differs", and
+    one without a note is flagged "differs: unexplained" so that nothing is
+    hidden. Ours is rounded to one digit more than the document prints.
+
+    Parameters
+    ----------
+    rows : list of Row or tuple
+        :class:`Row` objects, or tuples ``(key, ours)``, ``(key, ours, note)``
+        or ``(key, ours, note, method)``.
+    label : str, optional
+        MyST target name, e.g. ``"tbl-pendulum-published"``.
+    caption : str
+        The table's caption.
+
+    Returns
+    -------
+    PublishedTable
+        Columns: quantity, §, published, ours, unit, tolerance, status (and
+        method if any row gives one).
+    """
+    rows = [_as_row(r) for r in rows]
+    notes = _Notes()
+    with_method = any(r.method for r in rows)
+    records = []
+    for row in rows:
+        entry = get(row.key)
+        within = relative_difference(row.ours, entry.value) <= entry.tolerance
+        status = row.status or (
+            ("by construction" if entry.calibrated else "reproduced") if within else "differs"
+        )
+        note = row.note
+        if status == "differs" and not note:
+            note = "unexplained: no reason given"
+        if status == "by construction" and not note:
+            note = "the synthetic truth was calibrated to this number (data/README.md)"
+        decimals = entry.decimals
+        record = {
+            "quantity": f"{entry.description} {entry.symbol}".strip(),
+            "§": entry.section,
+            "published": entry.printed or format_value(entry.value, decimals),
+            "ours": format_value(row.ours, decimals + 1),
+            "unit": _unit(entry.unit),
+            "tolerance": f"±{100 * entry.tolerance:g} %",
+            "status": f"{status} {notes.mark(note)}".strip(),
+        }
+        if with_method:
+            record["method"] = row.method or ""
+        records.append(record)
+    frame = pd.DataFrame.from_records(records)
+    return PublishedTable(frame, notes.notes, label, caption, bold=("ours",))
+
+
+def consistency_table(checks, *, label: str | None = None, caption: str = "") -> PublishedTable:
+    """The document checked against itself: each published number recomputed from the others.
+
+    Parameters
+    ----------
+    checks : list of ConsistencyCheck
+        E.g. ``lab_report.consistency_checks("§2.3")``.
+    label : str, optional
+        MyST target name.
+    caption : str
+        The table's caption.
+
+    Returns
+    -------
+    PublishedTable
+        Columns: quantity, §, published, recomputed, how, status
+        (``consistent`` or ``inconsistent``, with the finding as a note).
+    """
+    notes = _Notes()
+    records = []
+    for check in checks:
+        entry = check.published
+        status = "consistent" if check.consistent else "inconsistent"
+        records.append(
+            {
+                "quantity": f"{entry.description} {entry.symbol}".strip(),
+                "§": entry.section,
+                "published": entry.printed or format_value(entry.value, entry.decimals),
+                "recomputed": format_value(check.recomputed, entry.decimals + 1),
+                "how": check.how,
+                "status": f"{status} {notes.mark(check.finding)}".strip(),
+            }
+        )
+    return PublishedTable(pd.DataFrame.from_records(records), notes.notes, label, caption)
+
+
+def claims_table(rows, *, label: str | None = None, caption: str = "") -> PublishedTable:
+    """Claims against evidence, one row per claim.
+
+    Parameters
+    ----------
+    rows : list of tuples
+        ``(key, evidence, holds)``: the key of a claim, our evidence in one
+        sentence, and whether the claim holds (``True``, ``False`` or ``None``
+        for partly).
+    label : str, optional
+        MyST target name.
+    caption : str
+        The table's caption.
+
+    Returns
+    -------
+    PublishedTable
+        Columns: claim, §, status (``reproduced``, ``does not hold`` or
+        ``partly``); the evidence of each row is its note.
+
+    Raises
+    ------
+    KeyError
+        If a key is not a published claim.
+    ValueError
+        If ``holds`` is not ``True``, ``False`` or ``None``.
+    """
+    notes = _Notes()
+    records = []
+    for key, evidence, holds in rows:
+        claim = CLAIMS[key]
+        if holds not in (True, False, None):
+            raise ValueError(
+                f"claim {key!r}: holds must be True, False or None (partly), got {holds!r}"
+            )
+        status = {True: "reproduced", False: "does not hold", None: "partly"}[holds]
+        records.append(
+            {"claim": claim.text, "§": claim.section, "status": f"{status} {notes.mark(evidence)}"}
+        )
+    frame = pd.DataFrame.from_records(records, columns=["claim", "§", "status"])
+    return PublishedTable(frame, notes.notes, label, caption)
