@@ -6,14 +6,25 @@
   Padé delay;
 * :mod:`~pendulab.simulation.loop_analysis`: the exact discrete loop, its
   stability, and every crossing and margin of a loop gain;
+* :mod:`~pendulab.simulation.delayed_loop`: the sampled loop with a dead time
+  that is not a whole number of samples;
+* :mod:`~pendulab.simulation.design_limits`: the critical gain and the
+  actuator's limit;
 * :mod:`~pendulab.simulation.tables`: those analyses as tables.
 """
 
 from .continuous_loop import continuous_loop_initial_response
+from .delayed_loop import (
+    delayed_loop_poles,
+    discrete_delayed_plant,
+    dominant_pole_magnitudes,
+    sampled_critical_gain,
+    unstable_dead_times,
+)
+from .design_limits import actuator_limit_sweep, critical_gain, su_peak_gain
 from .loop_analysis import (
     MARGINAL_TOLERANCE,
     LoopCrossings,
-    actuator_limit_sweep,
     discrete_loop,
     discrete_loop_poles,
     loop_crossings,
@@ -34,7 +45,14 @@ __all__ = [
     "loop_is_stable",
     "LoopCrossings",
     "loop_crossings",
+    "discrete_delayed_plant",
+    "delayed_loop_poles",
+    "dominant_pole_magnitudes",
+    "unstable_dead_times",
+    "sampled_critical_gain",
     "actuator_limit_sweep",
+    "critical_gain",
+    "su_peak_gain",
     "crossings_table",
     "stability_table",
 ]

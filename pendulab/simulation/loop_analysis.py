@@ -15,10 +15,9 @@ from dataclasses import dataclass
 
 import control as ct
 import numpy as np
-import pandas as pd
 from scipy.optimize import brentq
 
-from ..delay import frequency_response, pade
+from ..delay import frequency_response
 from ..signals import level_crossings
 
 __all__ = [
@@ -30,7 +29,6 @@ __all__ = [
     "loop_is_stable",
     "LoopCrossings",
     "loop_crossings",
-    "actuator_limit_sweep",
 ]
 
 #: Poles within this distance of the unit circle count as on it (marginal).
@@ -284,68 +282,3 @@ def loop_crossings(
     pm = np.rad2deg(np.angle(-response(gain_crossovers))) if len(gain_crossovers) else np.zeros(0)
     gm = 1.0 / np.abs(response(phase_crossovers)) if len(phase_crossovers) else np.zeros(0)
     return LoopCrossings(gain_crossovers, pm, phase_crossovers, gm)
-
-
-def actuator_limit_sweep(
-    plant: ct.LTI,
-    gains,
-    delay: float = 0.0,
-    pade_order: int = 6,
-    frequencies: np.ndarray | None = None,
-):
-    """Proportional gains against closed-loop bandwidth and the peak of ``|S_u|``.
-
-    ``S_u = C / (1 + C G)`` maps the reference to the command. For each
-    ``kp``: whether the continuous loop ``kp G e^{-s delay}`` is stable
-    (delay by Padé of ``pade_order``), the upper -3 dB frequency of
-    ``|T| = |C G / (1 + C G)|`` (rad/s) and the peak of ``|S_u|`` over
-    frequency. A reference of amplitude ``r`` asks for a command up to
-    ``r * max|S_u|``, which must stay within the servo's +/- pi/3.
-
-    Parameters
-    ----------
-    plant : control.LTI
-        Continuous-time plant ``G(s)``, from the command ``u`` (rad) to
-        ``theta`` (rad).
-    gains : iterable of float
-        Proportional gains ``kp`` to try (rad of command per rad of error).
-    delay : float, default 0.0
-        Dead time of the loop (s).
-    pade_order : int, default 6
-        Order of the Padé approximation of the delay used for the stability
-        check.
-    frequencies : array_like, optional
-        Frequency grid (rad/s); default 4000 points from 0.1 to 1000 rad/s.
-
-    Returns
-    -------
-    pandas.DataFrame
-        Columns ``kp``, ``stable``, ``bandwidth`` (rad/s: NaN if ``|T|`` never
-        reaches -3 dB, infinite if it is still above at the top of the
-        frequency grid) and ``su_peak`` (over the grid, rad of command per
-        rad of reference).
-    """
-    w = np.logspace(-1, 3, 4000) if frequencies is None else np.asarray(frequencies, float)
-    G = frequency_response(plant, w, delay)
-    delayed = ct.tf(plant) * (pade(delay, pade_order) if delay > 0 else 1)
-    rows = []
-    for kp in gains:
-        loop = kp * G
-        T = np.abs(loop / (1 + loop))
-        su = np.abs(kp / (1 + loop))
-        level = 1 / np.sqrt(2)
-        if T[-1] >= level:
-            bandwidth = float("inf")  # still above -3 dB at the top of the grid
-        else:
-            falling = level_crossings(w, T, level)
-            bandwidth = float(falling[-1]) if len(falling) else float("nan")
-        poles = ct.feedback(kp * delayed, 1).poles()
-        rows.append(
-            {
-                "kp": kp,
-                "stable": bool(np.all(poles.real < 0)),
-                "bandwidth": bandwidth,
-                "su_peak": float(su.max()),
-            }
-        )
-    return pd.DataFrame(rows)

@@ -365,3 +365,168 @@ def test_crossings_are_exact_on_a_coarse_grid():
         assert result.gain_crossovers == pytest.approx([gain_crossover], rel=1e-12)
         assert result.phase_crossovers[0] == pytest.approx(w, rel=1e-11)
         assert result.gain_margins[0] == pytest.approx(w * np.sqrt(w**2 + 1) / k, rel=1e-11)
+
+
+# =========================================================================== fractional dead time
+from pandas import testing as pd_testing  # noqa: E402
+
+from pendulab.simulation import (  # noqa: E402
+    critical_gain,
+    delayed_loop_poles,
+    discrete_delayed_plant,
+    dominant_pole_magnitudes,
+    sampled_critical_gain,
+    su_peak_gain,
+    unstable_dead_times,
+)
+
+
+@pytest.mark.parametrize("method", ["backward_diff", "tustin"])
+def test_delayed_loop_poles_at_whole_samples_are_the_discrete_loop_poles(method):
+    controller = PID(kp=KP, kd=KD).discretize(TS, method)
+    for n in range(0, 8):
+        whole = discrete_loop_poles(PLANT, controller, n)
+        fractional = delayed_loop_poles(PLANT, controller, n * TS)
+        assert len(fractional) == len(whole)
+        rows, cols = linear_sum_assignment(np.abs(whole[:, None] - fractional[None, :]))
+        np.testing.assert_allclose(fractional[cols], whole[rows], atol=1e-9)
+        # Continuous in the dead time across a whole sample: f -> Ts is the next whole sample.
+        below = np.abs(delayed_loop_poles(PLANT, controller, (n + 1) * TS - 1e-9)[0])
+        above = np.abs(discrete_loop_poles(PLANT, controller, n + 1)[0])
+        assert below == pytest.approx(above, abs=1e-6)
+
+
+def _fine_step_loop(plant, controller, dead_time, reference, steps, substeps=100):
+    """The sampled loop integrated on a grid ``Ts / substeps`` from scratch.
+
+    The command computed at ``k Ts`` is applied to the plant from ``k Ts + dead_time`` on (a
+    multiple of the substep)."""
+    A, B, C = np.asarray(plant.A), np.asarray(plant.B), np.asarray(plant.C)[0]
+    h = TS / substeps
+    Ah, Bh = zoh(A, B, h)
+    c = ct.ss(controller)
+    Ac, Bc, Cc, Dc = (np.atleast_2d(np.asarray(m, float)) for m in (c.A, c.B, c.C, c.D))
+    lag = int(round(dead_time / h))
+    assert abs(lag * h - dead_time) < 1e-12
+    x, xc = np.zeros(A.shape[0]), np.zeros(Ac.shape[0])
+    applied = np.zeros(steps * substeps + lag + 1)  # the command the plant sees in each substep
+    theta = np.zeros(steps)
+    for k in range(steps):
+        theta[k] = C @ x
+        e = reference - theta[k]
+        u = float((Cc @ xc)[0] + Dc[0, 0] * e)
+        xc = Ac @ xc + Bc[:, 0] * e
+        applied[k * substeps + lag :] = u
+        for j in range(substeps):
+            x = Ah @ x + Bh[:, 0] * applied[k * substeps + j]
+    return theta
+
+
+@pytest.mark.parametrize(
+    "pid, method, dead_time",
+    [
+        (PID(kp=KP), "backward_diff", 0.0537),
+        (PID(kp=KP, kd=KD), "backward_diff", 0.0412),
+        (PID(kp=KP, kd=KD), "tustin", 0.0055),
+    ],
+)
+def test_discrete_delayed_plant_matches_a_fine_step_simulation(pid, method, dead_time):
+    controller = pid.discretize(TS, method)
+    steps, reference = 300, 0.1
+    loop = ct.feedback(discrete_delayed_plant(PLANT, TS, dead_time) * ct.ss(controller), 1)
+    model = ct.forced_response(loop, np.arange(steps) * TS, reference * np.ones(steps)).outputs
+    hand = _fine_step_loop(PLANT, controller, dead_time, reference, steps)
+    assert np.max(np.abs(hand)) > 1e-3  # the reference step moves the pendulum
+    np.testing.assert_allclose(model, hand, atol=1e-9 * np.max(np.abs(hand)) + 1e-13)
+
+
+def test_discrete_delayed_plant_of_a_first_order_plant_by_hand():
+    # G = 1/(s+1), d = n Ts + f: x[k+1] = a x + b0 u[k-n] + b1 u[k-n-1], a = e^-Ts,
+    # b0 = 1 - e^-(Ts-f) (the late part of the interval), b1 = e^-(Ts-f) (1 - e^-f).
+    plant, n, f = ct.tf([1.0], [1.0, 1.0]), 2, 0.004
+    a = np.exp(-TS)
+    b0, b1 = 1 - np.exp(-(TS - f)), np.exp(-(TS - f)) * (1 - np.exp(-f))
+    z = np.exp(1j * np.array([0.1, 0.7, 2.0]))
+    hand = (b0 * z ** (-n) + b1 * z ** (-n - 1)) / (z - a)
+    ours = np.asarray(discrete_delayed_plant(plant, TS, n * TS + f)(z), complex).ravel()
+    np.testing.assert_allclose(ours, hand, rtol=1e-10)
+
+
+def test_tustin_pd_is_unstable_only_in_windows_of_dead_time():
+    # Whole samples: even delays put the pole near z = -1 outside the unit circle, odd ones inside.
+    controller = PID(kp=KP, kd=KD).discretize(TS, "tustin")
+    whole = dominant_pole_magnitudes(PLANT, controller, np.arange(4, 9) * TS)
+    assert np.all(whole[::2] > 1.001) and np.all(whole[1::2] < 0.999)
+    intervals = unstable_dead_times(PLANT, controller, np.linspace(0.0, 0.1, 101))
+    # One window every two samples, each about one sample long (interior ones; the first and last
+    # are cut by the grid).
+    starts, ends = intervals[1:-1, 0], intervals[1:-1, 1]
+    np.testing.assert_allclose(np.diff(starts), 2 * TS, atol=1e-6)
+    np.testing.assert_allclose(ends - starts, TS, atol=1e-6)
+    for edge in intervals.ravel()[1:-1]:
+        assert np.abs(delayed_loop_poles(PLANT, controller, edge)[0]) == pytest.approx(1, abs=1e-9)
+    for start, end in intervals:
+        assert dominant_pole_magnitudes(PLANT, controller, [(start + end) / 2])[0] > 1
+    assert dominant_pole_magnitudes(PLANT, controller, [0.05, 0.065]).max() < 1
+
+
+def test_critical_gain_of_a_delayed_first_order_loop():
+    delay = 0.1
+    critical, _ = _critical_gain(delay)
+    assert critical_gain(FIRST_ORDER, delay) == pytest.approx(critical, rel=1e-10)
+    sweep = actuator_limit_sweep(FIRST_ORDER, [0.999 * critical, 1.001 * critical], delay=delay)
+    assert list(sweep["stable"]) == [True, False]
+    assert critical_gain(FIRST_ORDER) == np.inf  # the phase never reaches -180 deg
+
+
+def test_sampled_critical_gain_of_a_first_order_loop():
+    # G_zoh = (1 - a)/(z - a); with C = k the closed-loop pole is a - k (1 - a), at -1 for
+    # k = (1 + a)/(1 - a).
+    a = np.exp(-TS)
+    unit = ct.tf([1.0], [1.0], TS)
+    assert sampled_critical_gain(FIRST_ORDER, unit, 0.0, gains=np.geomspace(1, 1e3, 50)) == (
+        pytest.approx((1 + a) / (1 - a), rel=1e-9)
+    )
+    # The report's loop with 6 samples: stable just below the critical factor, unstable above.
+    p_unit = PID(kp=-1.0).discretize(TS, "backward_diff")
+    k = sampled_critical_gain(PLANT, p_unit, 6 * TS)
+    assert loop_is_stable(PLANT, PID(kp=-0.999 * k).discretize(TS, "backward_diff"), 6)
+    assert not loop_is_stable(PLANT, PID(kp=-1.001 * k).discretize(TS, "backward_diff"), 6)
+
+
+def test_sweep_accepts_controllers():
+    w = np.array([0.3, 2.0, 9.0])
+    kp, ki = 2.0, 3.0
+    pi = PID(kp=kp, ki=ki)
+    sweep = actuator_limit_sweep(
+        FIRST_ORDER, [kp, PID(kp=kp), pi, pi.transfer_function()], frequencies=w
+    )
+    assert list(sweep.columns) == ["controller", "kp", "stable", "bandwidth", "su_peak"]
+    # A number and a P controller are the same row.
+    pd_testing.assert_series_equal(sweep.iloc[0, 1:], sweep.iloc[1, 1:], check_names=False)
+    # S_u = C/(1 + C G) by hand, C = kp + ki/(jw), G = 1/(jw + 1).
+    s = 1j * w
+    C = kp + ki / s
+    assert sweep["su_peak"].iloc[2] == pytest.approx(np.max(np.abs(C / (1 + C / (s + 1)))))
+    assert sweep["su_peak"].iloc[3] == pytest.approx(sweep["su_peak"].iloc[2], rel=1e-12)
+    assert np.isnan(sweep["kp"].iloc[3]) and sweep["kp"].iloc[2] == kp
+    # 1/(s+1) under a PI: s^2 + (1 + kp) s + ki, stable.
+    assert sweep["stable"].iloc[2]
+    # The report's plant under its PI: the integrator cancels a zero at the origin, a closed-loop
+    # pole at s = 0 remains (not stable), and |S_u| ~ |ki|/w grows at low frequency.
+    report = actuator_limit_sweep(G, [PID(kp=KP, ki=KI)], delay=0.065)
+    assert not report["stable"].iloc[0]
+    assert report["su_peak"].iloc[0] == pytest.approx(abs(KI) / 0.1, rel=0.01)
+
+
+def test_su_peak_gain_solves_the_peak_exactly():
+    # One frequency w0: |S_u| = k |1 + j w0| / |1 + k + j w0| = p  <=>
+    # k^2 (1 + w0^2 - p^2) - 2 p^2 k - p^2 (1 + w0^2) = 0.
+    w0, p = 5.0, 3.0
+    q = 1 + w0**2
+    roots = np.roots([q - p**2, -2 * p**2, -(p**2) * q])
+    expected = roots[roots > 0][0]
+    got = su_peak_gain(FIRST_ORDER, p, (0.5, 50.0), frequencies=[w0])
+    assert got == pytest.approx(expected, rel=1e-10)
+    with pytest.raises(ValueError):
+        su_peak_gain(FIRST_ORDER, p, (0.5, 1.0), frequencies=[w0])
