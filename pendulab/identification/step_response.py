@@ -7,7 +7,10 @@ of a command ``u`` (lab report §2.3.1):
   MATLAB's ``tfest`` with two poles, which the report rejects;
 * :func:`fit_critically_damped_step`: ``gamma e^{-s tau} / (s - p)^2``, which
   also estimates the dead time ``tau``;
-* :func:`fit_settling_time_rule`: the report's rule ``p = -4 / t_s``.
+* :func:`fit_settling_time_rule`: the report's rule ``p = -4 / t_s``;
+* :func:`rule_pole_after_dead_time`: the same rule applied to a settling time
+  read from the start of the recording, minus the step time and the dead time
+  (the hypothesis that explains the report's printed pole, chapter 2).
 """
 
 from __future__ import annotations
@@ -33,6 +36,7 @@ __all__ = [
     "fit_two_pole_step",
     "fit_critically_damped_step",
     "fit_settling_time_rule",
+    "rule_pole_after_dead_time",
 ]
 
 #: Minimum samples after the step for a step-response fit.
@@ -414,3 +418,49 @@ def fit_settling_time_rule(
         pole=-rule_constant / ts,
         pole_exact=-CRITICAL_SETTLING_CONSTANT / ts,
     )
+
+
+def rule_pole_after_dead_time(
+    settling_time_from_start: float,
+    step_time: float,
+    delay: float,
+    rule_constant: float = 4.0,
+) -> float:
+    """The settling-time rule on a settling time read from the start of the recording.
+
+    ``p = -c / (t_0 - t_step - tau)``: the time ``t_0`` at which the response
+    settles, counted from the start of the recording, minus the time of the
+    step and the dead time, through the rule with constant ``c``. With the
+    lab report's printed ``t_0 = 1.3025`` s, a step at 1 s and ``tau = 0.03`` s
+    this gives its printed pole, -14.6789 rad/s (chapter 2).
+
+    Parameters
+    ----------
+    settling_time_from_start : float
+        When the response settles, counted from the start of the recording (s).
+    step_time : float
+        When the command stepped (s).
+    delay : float
+        Dead time (s).
+    rule_constant : float
+        The rule's constant: the report's 4, or
+        :data:`~pendulab.second_order.CRITICAL_SETTLING_CONSTANT` (5.834) for
+        the 2 % settling time of an exact double pole.
+
+    Returns
+    -------
+    float
+        The pole (rad/s, negative).
+
+    Raises
+    ------
+    ValueError
+        If the response settles before the step plus the dead time.
+    """
+    remaining = float(settling_time_from_start) - float(step_time) - float(delay)
+    if remaining <= 0:
+        raise ValueError(
+            f"settling at {settling_time_from_start} s is not after the step at {step_time} s "
+            f"plus the dead time of {delay} s"
+        )
+    return -float(rule_constant) / remaining

@@ -39,8 +39,9 @@ from ..identification.step_response import (
     fit_critically_damped_step,
     fit_settling_time_rule,
     fit_two_pole_step,
+    rule_pole_after_dead_time,
 )
-from ..second_order import natural_frequency_and_damping
+from ..second_order import CRITICAL_SETTLING_CONSTANT, natural_frequency_and_damping
 from .models import critically_damped_servo_tf, pendulum_tf
 from .plant_gain import PlantIdentification, PlantStepFit, identify_plant
 
@@ -51,6 +52,7 @@ __all__ = [
     "ServoStep",
     "ServoIdentification",
     "identify_servo",
+    "settling_time_hypothesis",
     "PlantStepFit",
     "PlantIdentification",
     "identify_plant",
@@ -373,6 +375,56 @@ def identify_servo(recordings: list[Recording]) -> ServoIdentification:
             )
         )
     return ServoIdentification(steps=steps)
+
+
+def settling_time_hypothesis(
+    servo: ServoIdentification, rule_constant: float = 4.0
+) -> pd.DataFrame:
+    """Test, step by step, how the report may have read its settling time (chapter 2).
+
+    The hypothesis: the report's ``t_s`` was read from the start of the
+    recording, and its pole is ``-4 / (t_s - t_step - tau)``. On each step this
+    takes the 2 % settling time counted from ``t = 0``, subtracts the step time
+    and that step's fitted dead time, and applies the rule with the report's
+    constant and with the exact constant of a double pole.
+
+    Parameters
+    ----------
+    servo : ServoIdentification
+        The fitted servo steps.
+    rule_constant : float
+        The rule's constant (the report's 4).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per step. Columns: ``recording``, ``u`` (rad),
+        ``settling_from_start`` (s, counted from ``t = 0``), ``step_time`` (s),
+        ``delay`` (s, the critically damped fit's), ``net_settling`` (s, after
+        the step and the dead time), ``rule_pole`` (rad/s, with
+        ``rule_constant``), ``exact_pole`` (rad/s, with the double pole's
+        5.834) and ``fitted_pole`` (rad/s, the critically damped fit's).
+    """
+    rows = []
+    for s in servo.steps:
+        start = s.step.time + s.settling.settling_time
+        delay = s.critical.delay
+        rows.append(
+            {
+                "recording": Path(s.source).stem,
+                "u": s.step.amplitude,
+                "settling_from_start": start,
+                "step_time": s.step.time,
+                "delay": delay,
+                "net_settling": start - s.step.time - delay,
+                "rule_pole": rule_pole_after_dead_time(start, s.step.time, delay, rule_constant),
+                "exact_pole": rule_pole_after_dead_time(
+                    start, s.step.time, delay, CRITICAL_SETTLING_CONSTANT
+                ),
+                "fitted_pole": s.critical.pole,
+            }
+        )
+    return pd.DataFrame.from_records(rows)
 
 
 # --------------------------------------------------------------------------- the whole rig

@@ -16,7 +16,16 @@ from ..identification.step_response import step_signals
 from ..metrics import percent_error
 from .models import full_plant_ss, full_plant_tf
 
-__all__ = ["DEFAULT_MAX_DELAY", "PlantStepFit", "PlantIdentification", "identify_plant"]
+__all__ = [
+    "DEFAULT_MAX_DELAY",
+    "PlantStepFit",
+    "PlantIdentification",
+    "identify_plant",
+    "zeros_at_origin",
+    "step_final_value",
+    "step_oscillation_amplitude",
+    "dead_time_errors",
+]
 
 
 @dataclass(frozen=True)
@@ -335,3 +344,143 @@ def identify_plant(
         steps=fits,
         pendulum_source=pendulum_source,
     )
+
+
+def zeros_at_origin(system, atol: float = 1e-6) -> int:
+    """How many zeros a SISO system has at ``s = 0`` (numerator coefficients that vanish).
+
+    Counts the trailing numerator coefficients of the transfer function that
+    are zero relative to its largest one; a state-space model is converted
+    first.
+
+    Parameters
+    ----------
+    system : control.TransferFunction or control.StateSpace
+        A single-input single-output system.
+    atol : float
+        Relative size below which a coefficient counts as zero.
+
+    Returns
+    -------
+    int
+        The multiplicity of the zero at the origin (0 if there is none).
+    """
+    numerator = np.atleast_1d(np.asarray(ct.tf(system).num[0][0], dtype=float))
+    scale = float(np.max(np.abs(numerator))) if numerator.size else 0.0
+    if scale == 0:
+        return 0
+    count = 0
+    for value in numerator[::-1]:
+        if abs(value) > atol * scale:
+            break
+        count += 1
+    return count
+
+
+def step_final_value(system, amplitude: float) -> float:
+    """Where a stable system's output ends after a step: ``amplitude`` times the DC gain.
+
+    Parameters
+    ----------
+    system : control.TransferFunction or control.StateSpace
+        A stable single-input single-output system (e.g. rad of pendulum
+        angle per rad of command).
+    amplitude : float
+        The step (input units, e.g. rad).
+
+    Returns
+    -------
+    float
+        The final output (output units, e.g. rad).
+
+    Raises
+    ------
+    ValueError
+        If the system has a pole with a non-negative real part.
+    """
+    poles = np.atleast_1d(ct.poles(system))
+    if np.any(poles.real >= 0):
+        raise ValueError("the system is not stable: its step response has no final value")
+    return float(amplitude) * float(np.real(ct.dcgain(system)))
+
+
+def step_oscillation_amplitude(system, amplitude: float, frequency: float) -> float:
+    """Initial amplitude of the oscillation a step leaves at the resonance nearest ``frequency``.
+
+    A stable system's step response is a sum of modes; the mode of the
+    complex pole pair ``p, p*`` is ``2 |r| e^{Re(p) t} cos(Im(p) t + arg r)``,
+    with ``r`` the residue of ``amplitude G(s)/s`` at ``p``. This returns
+    ``2 |r|``: how large that oscillation starts, before it decays. Unlike the
+    resonant peak ``|G(j omega_n)|``, it hardly depends on a lightly damped
+    pair's damping.
+
+    Parameters
+    ----------
+    system : control.TransferFunction or control.StateSpace
+        A single-input single-output system with distinct poles.
+    amplitude : float
+        The step (input units, e.g. rad).
+    frequency : float
+        Approximate frequency of the resonance (rad/s); the pole of positive
+        imaginary part nearest to ``j frequency`` is used.
+
+    Returns
+    -------
+    float
+        ``2 |r|`` (output units, e.g. rad).
+    """
+    tf = ct.tf(system)
+    numerator = np.asarray(tf.num[0][0], dtype=float)
+    denominator = np.asarray(tf.den[0][0], dtype=float)
+    poles = np.roots(denominator)
+    upper = poles[poles.imag > 0]
+    if upper.size == 0:
+        raise ValueError("the system has no complex pole pair")
+    pole = upper[np.argmin(np.abs(upper - 1j * frequency))]
+    # Residue of amplitude N(s) / (s D(s)) at a simple pole of D: N(p) / (p D'(p)).
+    residue = (
+        amplitude
+        * np.polyval(numerator, pole)
+        / (pole * np.polyval(np.polyder(denominator), pole))
+    )
+    return float(2.0 * abs(residue))
+
+
+def dead_time_errors(plant: PlantIdentification, true_delays: dict[str, float]) -> pd.DataFrame:
+    """Each plant step's fitted dead time against a known one (synthetic data).
+
+    Parameters
+    ----------
+    plant : PlantIdentification
+        The plant fit.
+    true_delays : dict
+        ``recording stem -> dead time`` (s), e.g. from
+        :data:`pendulab.servo_pendulum.experiments.REFERENCE_EXPERIMENTS`.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per step: ``recording``, ``u`` (rad), ``fitted`` and ``true``
+        dead time (s) and ``error`` (s, fitted minus true).
+
+    Raises
+    ------
+    KeyError
+        If a step's recording has no known dead time.
+    """
+    rows = []
+    for s in plant.steps:
+        stem = Path(s.source).stem
+        if stem not in true_delays:
+            raise KeyError(f"{stem}: no known dead time")
+        true = float(true_delays[stem])
+        rows.append(
+            {
+                "recording": stem,
+                "u": s.step.amplitude,
+                "fitted": s.delay,
+                "true": true,
+                "error": s.delay - true,
+            }
+        )
+    return pd.DataFrame.from_records(rows)
