@@ -240,6 +240,8 @@ def test_consistency_checks_section_filter():
 
 
 def test_consistency_table_status():
+    from pendulab.published.tables import pretty
+
     table = consistency_table()
     checks = consistency_checks()
     assert len(table) == len(checks)
@@ -361,3 +363,11 @@ def test_comparison_table_method_column_is_blank_where_a_row_gives_none():
     assert list(table.frame["method"]) == ["critically damped fit", ""]
     # Without any method the column is absent.
     assert "method" not in comparison_table([("servo.gain", 240.9646)]).columns
+
+
+def test_pretty_formulas_use_unicode():
+    from pendulab.published.tables import pretty
+
+    assert pretty("sqrt(alpha - beta^2/4)") == "√(α − β²/4)"
+    assert pretty("p = -4 / t_s") == "p = −4 / tₛ"
+    assert pretty("tfest poles") == "tfest poles"  # words are left alone

@@ -392,7 +392,7 @@ def consistency_checks(section: str | None = None) -> list[ConsistencyCheck]:
             "pendulum.pole_real",
             s.real,
             "Re ln(z)/Ts = ln(b)/(2 Ts) from the printed b",
-            "The real part does not follow from the printed b even allowing for its rounding.",
+            "The real part follows from the printed b within its rounding.",
             tolerance=rounding_real,
         ),
         _check(

@@ -9,6 +9,7 @@ numbered, captioned MyST table (``:name:`` makes it a target for
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 
 import pandas as pd
@@ -16,7 +17,15 @@ import pandas as pd
 from .registry import CLAIMS, get
 from .values import STATUSES, relative_difference
 
-__all__ = ["Row", "PublishedTable", "comparison_table", "consistency_table", "claims_table"]
+__all__ = [
+    "Row",
+    "PublishedTable",
+    "format_value",
+    "pretty",
+    "comparison_table",
+    "consistency_table",
+    "claims_table",
+]
 
 _SUPERSCRIPTS = str.maketrans("0123456789", "⁰¹²³⁴⁵⁶⁷⁸⁹")
 
@@ -33,6 +42,31 @@ def _unit(unit: str) -> str:
             out.append(unit[i])
             i += 1
     return "".join(out)
+
+
+_GREEK = {"alpha": "α", "beta": "β", "gamma": "γ", "tau": "τ", "zeta": "ζ", "omega": "ω"}
+
+
+def pretty(text: str) -> str:
+    """Plain-text formulas with Unicode: ``-p^2`` as ``−p²``, ``t_s`` as ``tₛ``, ``tau`` as ``τ``.
+
+    Parameters
+    ----------
+    text : str
+        A note or formula written in ASCII.
+
+    Returns
+    -------
+    str
+    """
+    for word, letter in _GREEK.items():
+        text = re.sub(rf"\b{word}\b", letter, text)
+    text = re.sub(r"\^2\b", "²", text)
+    text = re.sub(r"\bt_s\b", "tₛ", text)
+    text = re.sub(r"\bsqrt\(", "√(", text)
+    text = text.replace(" - ", " − ")
+    # A minus sign: after a space, an opening bracket or an operator, before a number or symbol.
+    return re.sub(r"(^|[\s(=,])-(?=[\d.(|a-zA-Zα-ωĜ])", r"\1−", text)
 
 
 def _number(value: float, decimals: int) -> str:
@@ -272,8 +306,8 @@ def consistency_table(checks, *, label: str | None = None, caption: str = "") ->
                 "§": entry.section,
                 "published": entry.printed or format_value(entry.value, entry.decimals),
                 "recomputed": format_value(check.recomputed, entry.decimals + 1),
-                "how": check.how,
-                "status": f"{status} {notes.mark(check.finding)}".strip(),
+                "how": pretty(check.how),
+                "status": f"{status} {notes.mark(pretty(check.finding))}".strip(),
             }
         )
     return PublishedTable(pd.DataFrame.from_records(records), notes.notes, label, caption)
