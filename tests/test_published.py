@@ -248,9 +248,8 @@ def test_consistency_table_status():
     for status, c in zip(table.frame["status"], checks, strict=True):
         word, marker = status.rsplit(" ", 1)
         assert word == ("consistent" if c.consistent else "inconsistent")
-        assert table.notes[
-            int(marker.translate(str.maketrans("⁰¹²³⁴⁵⁶⁷⁸⁹", "0123456789"))) - 1
-        ] == (c.finding)
+        index = int(marker.translate(str.maketrans("⁰¹²³⁴⁵⁶⁷⁸⁹", "0123456789"))) - 1
+        assert table.notes[index] == pretty(c.finding)
 
 
 def test_settling_time_hypothesis_explains_the_published_pole():
