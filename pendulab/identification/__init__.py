@@ -30,6 +30,7 @@ from .step_response import (
     fit_critically_damped_step,
     fit_settling_time_rule,
     fit_two_pole_step,
+    rule_pole_after_dead_time,
 )
 
 __all__ = [
@@ -49,4 +50,5 @@ __all__ = [
     "fit_two_pole_step",
     "fit_critically_damped_step",
     "fit_settling_time_rule",
+    "rule_pole_after_dead_time",
 ]
