@@ -38,12 +38,18 @@ lint: $(STAMP)
 	$(BIN)/ruff check pendulab tests benchmarks
 	$(BIN)/ruff format --check pendulab tests benchmarks
 
+# tests/html_checks.py checks the rendered pages (reprs, negative zeros, index columns, alt text,
+# raw $...$). Its findings fail `make book` only with HTML_CHECKS_STRICT=1; with 0 (for now, while
+# the chapters are being fixed) they are printed and the build passes.
+HTML_CHECKS_STRICT ?= 0
+
 book: $(STAMP) $(MATHJAX)
 	rm -rf _build/html _build/.assets
 	mkdir -p _build/.assets
 	cp -r node_modules/mathjax/es5 _build/.assets/mathjax
 	$(BIN)/jupyter-book build . --warningiserror --keep-going
 	test -f _build/html/index.html
+	$(BIN)/python tests/html_checks.py _build/html || test "$(HTML_CHECKS_STRICT)" != 1
 
 refresh: $(STAMP)
 	$(BIN)/jupyter execute --inplace $(NOTEBOOKS)

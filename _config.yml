@@ -4,7 +4,7 @@ author: "pendulab contributors"
 copyright: "2026"
 logo: ""
 only_build_toc_files: true
-exclude_patterns: [".venv/*", "_build/*", "tests/*", "pendulab/*", "data/*", "node_modules/*", ".ci/*", "README.md", "**.ipynb_checkpoints"]
+exclude_patterns: [".venv/*", "_build/*", "tests/*", "pendulab/*", "data/*", "node_modules/*", ".ci/*", "README.md", "book/_ext/*", "**.ipynb_checkpoints"]
 
 execute:
   execute_notebooks: force
@@ -27,7 +27,8 @@ html:
   use_repository_button: false
   use_issues_button: false
   use_edit_page_button: false
-  use_download_button: false
+  # Jupyter Book 1 does not pass this key to the theme; html_theme_options below does.
+  use_download_button: true
   use_multitoc_numbering: true
 
 launch_buttons:
@@ -41,7 +42,15 @@ latex:
     targetname: pendulab.tex
 
 sphinx:
+  # Merge sphinx.config into Jupyter Book's defaults (html_theme_options keeps its other keys).
+  recursive_update: true
+  # book/_ext/pendulab_bibstyle.py: the author-year bibliography style "pendulab".
+  local_extensions:
+    pendulab_bibstyle: book/_ext
   config:
+    # Each page's download button gives its source: the chapter notebook, with its outputs.
+    html_theme_options:
+      use_download_button: true
     nb_execution_raise_on_error: true
     nb_execution_show_tb: true
     nb_merge_streams: true
@@ -51,6 +60,7 @@ sphinx:
     math_numfig: true
     numfig_secnum_depth: 1
     bibtex_reference_style: author_year
+    bibtex_default_style: pendulab
     html_static_path: ["_build/.assets"]
     mathjax_path: "mathjax/tex-svg.js"
     html_show_copyright: false

@@ -14,4 +14,5 @@ parts:
       - file: book/05_control
   - caption: "Back matter"
     chapters:
+      - file: book/data
       - file: book/references

@@ -13,6 +13,8 @@ import numpy as np
 __all__ = [
     "STYLE",
     "COLORS",
+    "CURVE_COLORS",
+    "LEGEND_OUTSIDE",
     "use_style",
     "figure",
     "plot_series",
@@ -24,19 +26,37 @@ __all__ = [
     "plot_xy",
 ]
 
-#: Colours: measurement, our model, the report's model, extra.
+#: Colours, each with one meaning across the book. Grey is the recording and nothing else;
+#: black is for reference lines (axes, 0 dB, marked frequencies); blue is our model, red the
+#: report's, orange the synthetic truth, green and purple further curves.
 COLORS = {
     "measured": "0.45",
     "model": "#1f6fb4",
     "report": "#d1495b",
     "extra": "#2a9d8f",
     "truth": "#e9a13b",
+    "other": "#7b4ea3",
+    "reference": "black",
 }
+
+#: Colours of curves that are not the recording, in the order they are used.
+CURVE_COLORS = [
+    COLORS["model"],
+    COLORS["report"],
+    COLORS["extra"],
+    COLORS["truth"],
+    COLORS["other"],
+]
+
+#: Where every legend goes: outside the axes, to the right of the data.
+LEGEND_OUTSIDE = {"loc": "upper left", "bbox_to_anchor": (1.02, 1.0), "borderaxespad": 0.0}
 
 STYLE = {
     "figure.figsize": (7.0, 3.6),
-    "figure.dpi": 110,
-    "savefig.dpi": 110,
+    # Sharp on high-resolution screens: a 7-inch figure is 1050 px wide, shown at the width of
+    # the page's text column (about 800 px at 1400 px), so about 1.3 pixels per screen pixel.
+    "figure.dpi": 150,
+    "savefig.dpi": 200,
     "axes.grid": True,
     "grid.alpha": 0.3,
     "axes.spines.top": False,
@@ -45,6 +65,8 @@ STYLE = {
     "axes.labelsize": 10,
     "legend.fontsize": 9,
     "legend.frameon": False,
+    "legend.loc": "upper left",
+    "mathtext.fontset": "dejavusans",
     "lines.linewidth": 1.4,
     "font.family": "DejaVu Sans",
     "svg.hashsalt": "pendulab",
@@ -93,12 +115,12 @@ def plot_series(
     t,
     series: dict,
     *,
-    ylabel: str = "angle (deg)",
+    ylabel: str = r"angle $\theta$ (deg)",
     degrees: bool = True,
     xlim=None,
     legend: bool = True,
 ):
-    """Draw several signals against time; the first is styled as the measurement.
+    r"""Draw several signals against time; the first is styled as the measurement.
 
     Parameters
     ----------
@@ -108,15 +130,15 @@ def plot_series(
         Time (s), shared by every series.
     series : dict
         ``label -> values`` (rad); drawn in order, first as the recording.
-    ylabel : str, default "angle (deg)"
-        Label of the vertical axis.
+    ylabel : str, default r"angle $\theta$ (deg)"
+        Label of the vertical axis (mathtext, with its unit).
     degrees : bool, default True
         Convert radians to degrees for display.
     xlim : tuple of float, optional
         Time window ``(start, end)`` to show (s); the vertical range is fitted
         to the data inside it.
     legend : bool, default True
-        Draw a legend on ``ax``.
+        Draw a legend on ``ax``, outside the axes to the right (never on the data).
 
     Returns
     -------
@@ -132,7 +154,7 @@ def plot_series(
             label=label,
             **_SERIES_STYLES[i % len(_SERIES_STYLES)],
         )
-    ax.set_xlabel("time (s)")
+    ax.set_xlabel(r"time $t$ (s)")
     ax.set_ylabel(ylabel)
     if xlim is not None:
         ax.set_xlim(*xlim)
@@ -143,7 +165,7 @@ def plot_series(
             margin = 0.08 * max(high - low, 1e-12)
             ax.set_ylim(low - margin, high + margin)
     if legend:
-        ax.legend(loc="best")
+        ax.legend(**LEGEND_OUTSIDE)
     return ax
 
 
@@ -151,11 +173,11 @@ def plot_response_grid(
     panels: list,
     *,
     ncols: int = 2,
-    ylabel: str = "angle (deg)",
+    ylabel: str = r"angle $\theta$ (deg)",
     degrees: bool = True,
     height: float = 2.6,
 ):
-    """A grid of :func:`plot_series` panels; returns the figure.
+    r"""A grid of :func:`plot_series` panels; returns the figure.
 
     Parameters
     ----------
@@ -164,7 +186,7 @@ def plot_response_grid(
         ``"xlim"`` (s), as for :func:`plot_series`.
     ncols : int, default 2
         Panels per row.
-    ylabel : str, default "angle (deg)"
+    ylabel : str, default r"angle $\theta$ (deg)"
         Label of every vertical axis.
     degrees : bool, default True
         Convert radians to degrees for display.
@@ -200,9 +222,9 @@ def plot_noise_sensitivity(
     frame,
     truth: float | None = None,
     quantity: str = "natural_frequency",
-    ylabel: str = "natural frequency (rad/s)",
+    ylabel: str = r"natural frequency $\omega_n$ (rad/s)",
 ):
-    """Estimates against sensor-noise level, one line per estimator (median, min-max band).
+    r"""Estimates against sensor-noise level, one line per estimator (median, min-max band).
 
     Parameters
     ----------
@@ -215,7 +237,7 @@ def plot_noise_sensitivity(
         Noise-free value of ``quantity``, drawn as a dotted line (its unit).
     quantity : str, default "natural_frequency"
         Column of ``frame`` to plot.
-    ylabel : str, default "natural frequency (rad/s)"
+    ylabel : str, default r"natural frequency $\omega_n$ (rad/s)"
         Label of the vertical axis.
 
     Returns
@@ -235,10 +257,10 @@ def plot_noise_sensitivity(
             ax.plot(x, stats["median"], "o-", color=color, label=name, ms=3)
             ax.fill_between(x, stats["min"], stats["max"], color=color, alpha=0.2, lw=0)
         if truth is not None:
-            ax.axhline(truth, color="0.3", ls=":", lw=1.0, label="noise-free value")
-        ax.set_xlabel("sensor noise std (deg)")
+            ax.axhline(truth, color=COLORS["reference"], ls=":", lw=1.0, label="noise-free value")
+        ax.set_xlabel(r"sensor noise std $\sigma$ (deg)")
         if sample_time is not None:
-            ax.set_title(f"Ts = {sample_time * 1000:g} ms")
+            ax.set_title(f"$T_s$ = {sample_time * 1000:g} ms")
     axes.flat[0].set_ylabel(ylabel)
     handles, labels = axes.flat[0].get_legend_handles_labels()
     fig.legend(handles, labels, loc="outside lower center", ncols=2)
@@ -277,12 +299,12 @@ def plot_local_damping(frame, lines: dict | None = None, curves: dict | None = N
     for color, (label, value) in zip(styles, (lines or {}).items(), strict=False):
         ax.axhline(value, color=color, ls="--", label=label)
     for (label, (x, y)), color in zip(
-        (curves or {}).items(), [COLORS["truth"], "0.3"], strict=False
+        (curves or {}).items(), [COLORS["truth"], COLORS["other"]], strict=False
     ):
         ax.plot(np.rad2deg(np.asarray(x)), y, color=color, lw=1.6, label=label)
     ax.set_xscale("log")
-    ax.set_xlabel("swing amplitude (deg)")
-    ax.set_ylabel("damping ratio")
+    ax.set_xlabel(r"swing amplitude $A$ (deg)")
+    ax.set_ylabel(r"damping ratio $\zeta$")
     fig.legend(loc="outside lower center", ncols=2)
     return fig
 
@@ -313,17 +335,18 @@ def plot_bode(
     """
     w = np.asarray(frequencies, float)
     fig, (top, bottom) = figure(2, 1, figsize=(7.0, 5.2), sharex=True)
-    styles = [COLORS["model"], COLORS["report"], COLORS["extra"], COLORS["truth"], "0.3"]
-    for color, (label, response) in zip(styles, responses.items(), strict=False):
+    for color, (label, response) in zip(CURVE_COLORS, responses.items(), strict=False):
         response = np.asarray(response, complex)
         phase = np.rad2deg(np.unwrap(np.angle(response)))
         if phase_wrap:
             phase = (phase + 180.0) % 360.0 - 180.0
         top.semilogx(w, 20 * np.log10(np.abs(response)), color=color, label=label)
         bottom.semilogx(w, phase, color=color, label=label)
-    top.axhline(0.0, color="0.3", lw=0.8)
+    top.axhline(0.0, color=COLORS["reference"], lw=0.8)
     for (label, where), color in zip(
-        (marks or {}).items(), ["0.35", COLORS["truth"], COLORS["extra"]], strict=False
+        (marks or {}).items(),
+        [COLORS["reference"], COLORS["truth"], COLORS["extra"]],
+        strict=False,
     ):
         for i, frequency in enumerate(np.atleast_1d(where)):
             for ax in (top, bottom):
@@ -334,10 +357,10 @@ def plot_bode(
                     lw=1.0,
                     label=label if (ax is top and i == 0) else None,
                 )
-    top.set_ylabel("magnitude (dB)")
-    bottom.set_ylabel("phase (deg)")
-    bottom.set_xlabel("frequency (rad/s)")
-    top.legend(loc="best")
+    top.set_ylabel(r"magnitude $|G(j\omega)|$ (dB)")
+    bottom.set_ylabel(r"phase $\angle G(j\omega)$ (deg)")
+    bottom.set_xlabel(r"frequency $\omega$ (rad/s)")
+    top.legend(**LEGEND_OUTSIDE)
     return fig
 
 
@@ -363,7 +386,7 @@ def plot_root_locus(loci, poles, zeros, *, marked: dict | None = None, xlim=None
     matplotlib.figure.Figure
         The s-plane figure.
     """
-    fig, ax = figure(figsize=(6.0, 4.6))
+    fig, ax = figure(figsize=(7.0, 4.6))
     loci = np.asarray(loci, complex)
     for branch in loci.T:
         ax.plot(branch.real, branch.imag, color=COLORS["model"], lw=1.2)
@@ -389,15 +412,15 @@ def plot_root_locus(loci, poles, zeros, *, marked: dict | None = None, xlim=None
         (marked or {}).items(), [COLORS["extra"], COLORS["truth"]], strict=False
     ):
         ax.plot(np.real(where), np.imag(where), "o", color=color, ms=6, label=label)
-    ax.axvline(0.0, color="0.3", lw=0.8)
-    ax.axhline(0.0, color="0.3", lw=0.8)
+    ax.axvline(0.0, color=COLORS["reference"], lw=0.8)
+    ax.axhline(0.0, color=COLORS["reference"], lw=0.8)
     if xlim:
         ax.set_xlim(*xlim)
     if ylim:
         ax.set_ylim(*ylim)
-    ax.set_xlabel("real part (1/s)")
-    ax.set_ylabel("imaginary part (rad/s)")
-    ax.legend(loc="best")
+    ax.set_xlabel(r"real part $\sigma$ (1/s)")
+    ax.set_ylabel(r"imaginary part $\omega$ (rad/s)")
+    ax.legend(**LEGEND_OUTSIDE)
     return fig
 
 
@@ -422,7 +445,8 @@ def plot_xy(
     series : dict
         ``label -> y values`` at ``x`` (any unit).
     xlabel, ylabel : str
-        Labels of the axes, with their units.
+        Labels of the axes, with their units (mathtext for symbols, e.g.
+        ``r"gain $k_p$"``).
     logx, logy : bool, default False
         Logarithmic horizontal or vertical axis.
     hlines : dict, optional
@@ -438,15 +462,14 @@ def plot_xy(
         The figure.
     """
     fig, ax = figure()
-    styles = [COLORS["model"], COLORS["report"], COLORS["extra"], COLORS["truth"], "0.3"]
-    for color, (label, y) in zip(styles, series.items(), strict=False):
+    for color, (label, y) in zip(CURVE_COLORS, series.items(), strict=False):
         ax.plot(x, y, "o-" if markers else "-", ms=3, color=color, label=label)
     for (label, value), color in zip(
-        (hlines or {}).items(), ["0.3", COLORS["truth"]], strict=False
+        (hlines or {}).items(), [COLORS["reference"], COLORS["truth"]], strict=False
     ):
         ax.axhline(value, color=color, ls="--", lw=1.0, label=label)
     for (label, value), color in zip(
-        (vlines or {}).items(), ["0.3", COLORS["truth"]], strict=False
+        (vlines or {}).items(), [COLORS["reference"], COLORS["truth"]], strict=False
     ):
         ax.axvline(value, color=color, ls=":", lw=1.0, label=label)
     if logx:
@@ -455,5 +478,5 @@ def plot_xy(
         ax.set_yscale("log")
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
-    ax.legend(loc="best")
+    ax.legend(**LEGEND_OUTSIDE)
     return fig

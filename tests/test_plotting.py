@@ -53,6 +53,25 @@ def visible_axes(fig):
     return [ax for ax in fig.axes if ax.get_visible()]
 
 
+def assert_legend_outside(fig, ax):
+    """The legend of ``ax`` is drawn beside the axes, not on the data."""
+    draw(fig)
+    renderer = fig.canvas.get_renderer()
+    legend = ax.get_legend().get_window_extent(renderer)
+    axes = ax.get_window_extent(renderer)
+    assert legend.x0 >= axes.x1
+    # ... and inside the figure (constrained layout made room for it).
+    assert legend.x1 <= fig.bbox.x1 + 1
+
+
+def assert_no_grey_but_the_recording(fig):
+    """Only the recording is grey; reference lines are black."""
+    for ax in fig.axes:
+        for line in ax.get_lines():
+            r, g, b = mpl.colors.to_rgb(line.get_color())
+            assert not (r == g == b and 0 < r < 1), line.get_label()
+
+
 # =========================================================================== style and figure
 def test_use_style_applies_the_style_and_is_idempotent(no_warnings):
     mpl.rcdefaults()
@@ -65,6 +84,37 @@ def test_use_style_applies_the_style_and_is_idempotent(no_warnings):
     assert mpl.rcParams["axes.spines.top"] is False
     assert list(mpl.rcParams["figure.figsize"]) == [7.0, 3.6]
     assert mpl.rcParams["svg.hashsalt"] == "pendulab"
+    # Sharp on high-resolution screens.
+    assert mpl.rcParams["figure.dpi"] >= 150 and mpl.rcParams["savefig.dpi"] >= 150
+
+
+def test_colours_have_one_meaning():
+    # Grey is the recording only: no other named colour, and no curve colour, is grey.
+    grey = mpl.colors.to_rgb(plotting.COLORS["measured"])
+    assert grey[0] == grey[1] == grey[2]
+    for name, color in plotting.COLORS.items():
+        rgb = mpl.colors.to_rgb(color)
+        if name not in ("measured", "reference"):
+            assert not rgb[0] == rgb[1] == rgb[2], name
+    assert mpl.colors.to_rgb(plotting.COLORS["reference"]) == (0.0, 0.0, 0.0)
+    assert len(set(plotting.CURVE_COLORS)) == len(plotting.CURVE_COLORS)
+    assert plotting.COLORS["measured"] not in plotting.CURVE_COLORS
+
+
+def test_figures_fit_the_page(no_warnings):
+    # At most 7 inches wide: 1050 px at the style's dpi, shown at the text column's width.
+    t = np.linspace(0.0, 1.0, 11)
+    figures = [
+        plotting.figure()[0],
+        plotting.plot_response_grid(_panels(3)),
+        plotting.plot_bode(np.logspace(-1, 1, 5), {"a": np.ones(5)}),
+        plotting.plot_root_locus(np.zeros((3, 1), complex), [0.0], []),
+        plotting.plot_xy(t, {"a": t}, xlabel="x", ylabel="y"),
+    ]
+    for fig in figures:
+        width, _ = fig.get_size_inches()
+        assert width <= 7.0
+        assert width * mpl.rcParams["savefig.dpi"] >= 1050
 
 
 def test_figure_returns_figure_and_axes(no_warnings):
@@ -93,9 +143,10 @@ def test_plot_series_lines_labels_and_degrees(no_warnings):
     for line, values in zip(lines, series.values(), strict=False):
         np.testing.assert_allclose(line.get_xdata(), t)
         np.testing.assert_allclose(line.get_ydata(), np.rad2deg(values))
-    assert ax.get_xlabel() == "time (s)"
-    assert ax.get_ylabel() == "angle (deg)"
+    assert ax.get_xlabel() == r"time $t$ (s)"
+    assert ax.get_ylabel() == r"angle $\theta$ (deg)"
     assert legend_labels(ax.get_legend()) == list(series)
+    assert_legend_outside(fig, ax)
     # The first series is styled as the recording: thicker and translucent.
     assert lines[0].get_linewidth() > lines[1].get_linewidth()
     assert lines[0].get_alpha() is not None and lines[0].get_alpha() < 1
@@ -234,8 +285,8 @@ def test_plot_noise_sensitivity_one_panel(no_warnings):
         lines[2].get_ydata(), 7.0 + 2 * np.array([0.0, 1e-3, 2e-3]) * 100 + 0.005
     )
     assert len(ax.collections) == 3  # min-max bands
-    assert ax.get_ylabel() == "natural frequency (rad/s)"
-    assert ax.get_xlabel() == "sensor noise std (deg)"
+    assert ax.get_ylabel() == r"natural frequency $\omega_n$ (rad/s)"
+    assert ax.get_xlabel() == r"sensor noise std $\sigma$ (deg)"
     assert len(fig.legends) == 1
     assert legend_labels(fig.legends[0]) == list(frame["estimator"].unique()) + [
         "noise-free value"
@@ -247,7 +298,7 @@ def test_plot_noise_sensitivity_panels_by_sample_time(no_warnings):
     fig = plotting.plot_noise_sensitivity(frame, quantity="damping_ratio", ylabel="damping ratio")
     draw(fig)
     assert len(fig.axes) == 2
-    assert sorted(ax.get_title() for ax in fig.axes) == ["Ts = 10 ms", "Ts = 5 ms"]
+    assert sorted(ax.get_title() for ax in fig.axes) == ["$T_s$ = 10 ms", "$T_s$ = 5 ms"]
     assert all(len(ax.get_lines()) == 3 for ax in fig.axes)  # no truth line
     assert fig.axes[0].get_ylabel() == "damping ratio"
     assert legend_labels(fig.legends[0]) == list(frame["estimator"].unique())
@@ -272,7 +323,8 @@ def test_plot_local_damping(no_warnings):
     np.testing.assert_allclose(lines[0].get_ydata(), [0.03, 0.02, 0.012])
     np.testing.assert_allclose(lines[1].get_ydata(), [0.02, 0.02])
     assert ax.get_xscale() == "log"
-    assert ax.get_xlabel() == "swing amplitude (deg)" and ax.get_ylabel() == "damping ratio"
+    assert ax.get_xlabel() == r"swing amplitude $A$ (deg)"
+    assert ax.get_ylabel() == r"damping ratio $\zeta$"
     assert legend_labels(fig.legends[0]) == [
         "recording, peak to peak",
         "free-response fit",
@@ -316,8 +368,9 @@ def test_plot_bode(no_warnings):
     assert len(fig.axes) == 2
     top, bottom = fig.axes
     assert top.get_xscale() == "log" and bottom.get_xscale() == "log"
-    assert top.get_ylabel() == "magnitude (dB)" and bottom.get_ylabel() == "phase (deg)"
-    assert bottom.get_xlabel() == "frequency (rad/s)"
+    assert top.get_ylabel() == r"magnitude $|G(j\omega)|$ (dB)"
+    assert bottom.get_ylabel() == r"phase $\angle G(j\omega)$ (deg)"
+    assert bottom.get_xlabel() == r"frequency $\omega$ (rad/s)"
     # 2 responses + the 0 dB line + 3 marks on top; 2 responses + 3 marks below.
     assert len(top.get_lines()) == 2 + 1 + 3
     assert len(bottom.get_lines()) == 2 + 3
@@ -332,6 +385,8 @@ def test_plot_bode(no_warnings):
     assert bottom.get_lines()[1].get_ydata().min() < -180
     # Each mark is labelled once in the legend.
     assert legend_labels(top.get_legend()) == ["first order", "delayed", "crossover", "limit"]
+    assert_legend_outside(fig, top)
+    assert_no_grey_but_the_recording(fig)
 
 
 def test_plot_bode_wrapped_phase(no_warnings):
@@ -367,7 +422,9 @@ def test_plot_root_locus(no_warnings):
     assert ax.get_lines()[2].get_marker() == "x"
     assert ax.get_xlim() == pytest.approx((-3, 1)) and ax.get_ylim() == pytest.approx((-4, 4))
     assert legend_labels(ax.get_legend()) == ["open-loop poles", "zeros", "k = 5"]
-    assert ax.get_xlabel() == "real part (1/s)"
+    assert ax.get_xlabel() == r"real part $\sigma$ (1/s)"
+    assert_legend_outside(fig, ax)
+    assert_no_grey_but_the_recording(fig)
 
 
 # =========================================================================== plot_xy
@@ -394,6 +451,8 @@ def test_plot_xy(no_warnings):
     np.testing.assert_allclose(ax.get_lines()[2].get_ydata(), [2.5, 2.5])
     np.testing.assert_allclose(ax.get_lines()[3].get_xdata(), [50.0, 50.0])
     assert legend_labels(ax.get_legend()) == ["a", "b", "limit", "max"]
+    assert_legend_outside(fig, ax)
+    assert_no_grey_but_the_recording(fig)
 
 
 def test_plot_xy_linear_without_markers(no_warnings):
