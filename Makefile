@@ -29,19 +29,18 @@ export OPENBLAS_NUM_THREADS = 1
 export OMP_NUM_THREADS = 1
 
 test: $(STAMP)
-	$(BIN)/ruff check pendulab tests benchmarks
-	$(BIN)/ruff format --check pendulab tests benchmarks
+	$(BIN)/ruff check pendulab tests benchmarks book
+	$(BIN)/ruff format --check pendulab tests benchmarks book
 	$(BIN)/python -m pytest -n 2 --dist loadfile \
 		--nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg
 
 lint: $(STAMP)
-	$(BIN)/ruff check pendulab tests benchmarks
-	$(BIN)/ruff format --check pendulab tests benchmarks
+	$(BIN)/ruff check pendulab tests benchmarks book
+	$(BIN)/ruff format --check pendulab tests benchmarks book
 
 # tests/html_checks.py checks the rendered pages (reprs, negative zeros, index columns, alt text,
-# raw $...$). Its findings fail `make book` only with HTML_CHECKS_STRICT=1; with 0 (for now, while
-# the chapters are being fixed) they are printed and the build passes.
-HTML_CHECKS_STRICT ?= 0
+# raw $...$); any finding fails `make book` (HTML_CHECKS_STRICT=0 only prints them).
+HTML_CHECKS_STRICT ?= 1
 
 book: $(STAMP) $(MATHJAX)
 	rm -rf _build/html _build/.assets

@@ -450,8 +450,9 @@ class DiscretePID:
                 f"    const float limit = {f(pid.output_limit)};  /* rad */",
                 "    if (u > limit || u < -limit) {",
                 "        /* clamping anti-windup: do not integrate further into saturation */",
-                "        if ((increment > 0.0f && u > 0.0f) || (increment < 0.0f && u < 0.0f)) "
-                "i_next = integral;",
+                "        if ((increment > 0.0f && u > 0.0f) || (increment < 0.0f && u < 0.0f)) {",
+                "            i_next = integral;",
+                "        }",
                 "        u = u > limit ? limit : -limit;",
                 "    }",
             ]

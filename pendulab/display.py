@@ -207,7 +207,7 @@ def glue_values(values: dict, prefix: str = "") -> None:
         glue(f"{prefix}{name}", float(value) if np.isscalar(value) else value, display=False)
 
 
-def glue_published(document: str | None = None) -> list[str]:
+def glue_published(document: str | None = None) -> None:
     """Glue every published number as ``pub.<key>`` (real values only; not displayed).
 
     Parameters
@@ -218,17 +218,14 @@ def glue_published(document: str | None = None) -> list[str]:
 
     Returns
     -------
-    list of str
-        The glued names.
+    None
+        The names are ``pub.`` followed by the keys of :data:`pendulab.published.VALUES`.
     """
     from myst_nb import glue
 
-    names = []
     for key, entry in VALUES.items():
         if document is not None and entry.document != document:
             continue
         if isinstance(entry.value, complex):
             continue
         glue(f"pub.{key}", float(entry.value), display=False)
-        names.append(f"pub.{key}")
-    return names

@@ -464,14 +464,16 @@ def plot_xy(
     fig, ax = figure()
     for color, (label, y) in zip(CURVE_COLORS, series.items(), strict=False):
         ax.plot(x, y, "o-" if markers else "-", ms=3, color=color, label=label)
-    for (label, value), color in zip(
-        (hlines or {}).items(), [COLORS["reference"], COLORS["truth"]], strict=False
-    ):
-        ax.axhline(value, color=color, ls="--", lw=1.0, label=label)
-    for (label, value), color in zip(
-        (vlines or {}).items(), [COLORS["reference"], COLORS["truth"]], strict=False
-    ):
-        ax.axvline(value, color=color, ls=":", lw=1.0, label=label)
+    # Reference lines: black first, then the other reference colours; never silently dropped.
+    line_colors = [COLORS["reference"], COLORS["truth"], COLORS["other"]]
+    for i, (label, value) in enumerate((hlines or {}).items()):
+        ax.axhline(
+            value, color=line_colors[i % 3], ls=("--", "-.", ":")[i // 3 % 3], lw=1.0, label=label
+        )
+    for i, (label, value) in enumerate((vlines or {}).items()):
+        ax.axvline(
+            value, color=line_colors[i % 3], ls=(":", "-.", "--")[i // 3 % 3], lw=1.0, label=label
+        )
     if logx:
         ax.set_xscale("log")
     if logy:

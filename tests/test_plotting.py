@@ -462,3 +462,20 @@ def test_plot_xy_linear_without_markers(no_warnings):
     assert ax.get_xscale() == "linear" and ax.get_yscale() == "linear"
     assert len(ax.get_lines()) == 1
     assert ax.get_lines()[0].get_marker() in ("None", "", None)
+
+
+def test_plot_xy_draws_every_reference_line():
+    """Three vertical lines used to be zipped with two colours, and the third was dropped."""
+    fig = plotting.plot_xy(
+        [0.0, 1.0],
+        {"y": [0.0, 1.0]},
+        xlabel="x",
+        ylabel="y",
+        vlines={"a": 0.2, "b": 0.4, "c": 0.6},
+    )
+    ax = fig.axes[0]
+    positions = sorted(
+        line.get_xdata()[0] for line in ax.lines if line.get_label() in ("a", "b", "c")
+    )
+    assert positions == [0.2, 0.4, 0.6]
+    plt.close(fig)
