@@ -61,7 +61,8 @@ sphinx:
     numfig_secnum_depth: 1
     bibtex_reference_style: author_year
     bibtex_default_style: pendulab
-    html_static_path: ["_build/.assets"]
+    html_static_path: ["_build/.assets", "book/_static"]
+    html_css_files: ["pendulab.css"]
     mathjax_path: "mathjax/tex-svg.js"
     html_show_copyright: false
     suppress_warnings: ["mystnb.unknown_mime_type"]

@@ -465,7 +465,7 @@ def sampling_summary(recording: Recording, short: bool = False) -> str:
     t = recording.t
     name = recording.name if short else recording.source
     return (
-        f"{name}: {recording.kind or 'recording'} with {len(recording)} samples, "
-        f"Ts = {recording.sample_time:g} s, {t[0]:g} to {t[-1]:g} s, "
+        f"{name}: {recording.kind or 'recording'}, {len(recording)} samples, "
+        f"Ts = {recording.sample_time:g} s, {t[0]:g}–{t[-1]:g} s, "
         f"columns {', '.join(recording.frame.columns)}"
     )

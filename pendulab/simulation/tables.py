@@ -10,20 +10,19 @@ import numpy as np
 import pandas as pd
 
 from ..controllers import PID
+from ..display import number
 from .loop_analysis import discrete_loop_poles, loop_crossings, loop_stability
 
 __all__ = ["crossings_table", "stability_table"]
 
 
-def crossings_table(loop: ct.LTI, label: str, delay: float, max_frequency: float = 150.0):
+def crossings_table(loop: ct.LTI, delay: float, max_frequency: float = 150.0):
     """Every crossing of a loop's Bode plot up to ``max_frequency``, without and with ``delay``.
 
     Parameters
     ----------
     loop : control.LTI
         The loop gain ``L(s)`` without the dead time.
-    label : str
-        Name of the loop, repeated in the ``loop`` column.
     delay : float
         Dead time of the second set of rows (s).
     max_frequency : float, default 150.0
@@ -32,7 +31,7 @@ def crossings_table(loop: ct.LTI, label: str, delay: float, max_frequency: float
     Returns
     -------
     pandas.DataFrame
-        One row per crossing: loop, delay, kind of crossing, frequency
+        One row per crossing: delay, kind of crossing, frequency
         (rad/s) and the margin there (phase margin in degrees or gain margin).
     """
     w = np.logspace(-2, np.log10(max_frequency), 20001)
@@ -42,21 +41,19 @@ def crossings_table(loop: ct.LTI, label: str, delay: float, max_frequency: float
         for wc, pm in zip(c.gain_crossovers, c.phase_margins, strict=False):
             rows.append(
                 {
-                    "loop": label,
                     "delay": name,
                     "crossing": "gain crossover",
                     "frequency (rad/s)": round(float(wc), 3),
-                    "margin": f"phase margin {pm:.1f}°",
+                    "margin": f"phase margin {number(pm, 1)}°",
                 }
             )
         for wp, gm in zip(c.phase_crossovers, c.gain_margins, strict=False):
             rows.append(
                 {
-                    "loop": label,
                     "delay": name,
                     "crossing": "phase crossover",
                     "frequency (rad/s)": round(float(wp), 3),
-                    "margin": f"gain margin {gm:.2f} ({20 * np.log10(gm):.1f} dB)",
+                    "margin": f"gain margin {number(gm, 2)} ({number(20 * np.log10(gm), 1)} dB)",
                 }
             )
     return pd.DataFrame(rows)

@@ -12,7 +12,9 @@ from pendulab.simulation import crossings_table, loop_crossings, stability_table
 
 def test_crossings_table_lists_every_crossing_below_the_limit():
     loop = -0.4 * lab_report_transfer_function()
-    table = crossings_table(loop, "P", 0.065, max_frequency=150.0)
+    table = crossings_table(loop, 0.065, max_frequency=150.0)
+    # Margins are written with a Unicode minus, as the book prints numbers.
+    assert "phase margin −58.7°" in set(table.margin)
     delayed = table[table.delay != "no delay"]
     direct = loop_crossings(loop, 0.065, frequencies=np.logspace(-2, np.log10(150.0), 200001))
     assert (delayed.crossing == "phase crossover").sum() == len(direct.phase_crossovers)
