@@ -479,3 +479,16 @@ def test_plot_xy_draws_every_reference_line():
     )
     assert positions == [0.2, 0.4, 0.6]
     plt.close(fig)
+
+
+def test_plot_bode_dashes_later_curves_and_limits_the_phase():
+    w = np.logspace(-1, 2, 50)
+    response = 1.0 / (1j * w + 1.0)
+    fig = plotting.plot_bode(
+        w, {"a": response, "b": response * np.exp(-0.1j * w)}, phase_limits=(-360, 200), name="L"
+    )
+    top, bottom = fig.axes[:2]
+    assert [line.get_linestyle() for line in top.get_lines()[:2]] == ["-", "--"]
+    assert bottom.get_ylim() == (-360, 200)
+    assert "L(j" in top.get_ylabel()
+    plt.close(fig)
