@@ -14,6 +14,8 @@ import numpy as np
 from .published import VALUES
 
 __all__ = [
+    "scientific",
+    "glue_numbers",
     "Math",
     "number",
     "complex_number",
@@ -73,6 +75,29 @@ def complex_number(value: complex, digits: int = 3, pair: bool = False) -> str:
         return number(value.real, digits)
     sign = "±" if pair else ("+" if value.imag > 0 else "−")
     return f"{number(value.real, digits)} {sign} {number(abs(value.imag), digits)}j"
+
+
+_SUPERSCRIPTS = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
+
+
+def scientific(value: float, digits: int = 1) -> str:
+    """A number in powers of ten for the prose, ``7.3×10⁻⁴``, never ``7.3e-04``.
+
+    Parameters
+    ----------
+    value : float
+        The number.
+    digits : int
+        Decimal places of the mantissa.
+
+    Returns
+    -------
+    str
+    """
+    if value == 0:
+        return "0"
+    mantissa, exponent = f"{float(value):.{digits}e}".split("e")
+    return f"{number(float(mantissa), digits)}×10{str(int(exponent)).translate(_SUPERSCRIPTS)}"
 
 
 def _coefficient(value: float, digits: int) -> str:
@@ -191,7 +216,8 @@ def glue_values(values: dict, prefix: str = "") -> None:
     Parameters
     ----------
     values : dict
-        Names and numbers; numpy scalars are converted to Python floats.
+        Names and numbers (numpy scalars become Python floats) or ready-made
+        text (strings are glued as they are).
     prefix : str
         Put before every name, e.g. ``"servo."``.
 
@@ -204,7 +230,29 @@ def glue_values(values: dict, prefix: str = "") -> None:
     for name, value in values.items():
         if isinstance(value, (bool, np.bool_)):
             raise TypeError(f"{prefix}{name}: glue a number, not a truth value")
-        glue(f"{prefix}{name}", float(value) if np.isscalar(value) else value, display=False)
+        if not isinstance(value, str) and np.isscalar(value):
+            value = float(value)
+        glue(f"{prefix}{name}", value, display=False)
+
+
+def glue_numbers(values: dict, prefix: str = "text.") -> None:
+    """Glue ``name -> (value, decimals)`` as text with a Unicode minus, as ``<prefix><name>``.
+
+    For negative numbers in the prose, which ``{glue:text}`` formatting would
+    write with an ASCII hyphen.
+
+    Parameters
+    ----------
+    values : dict
+        ``name -> (value, decimals)``.
+    prefix : str
+        Put before every name.
+
+    Returns
+    -------
+    None
+    """
+    glue_values({name: number(value, digits) for name, (value, digits) in values.items()}, prefix)
 
 
 def glue_published(document: str | None = None) -> None:

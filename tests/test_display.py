@@ -53,3 +53,12 @@ def test_matrix_latex_writes_zeros_as_zero():
     text = matrix_latex(np.array([[0.0, -0.0], [1e-17, -61.8768]]), digits=4, name="A")
     assert text == "A = \\begin{bmatrix} 0 & 0 \\\\ 1\\cdot 10^{-17} & -61.88 \\end{bmatrix}"
     assert "-0" not in matrix_latex([[-0.0, 2.0]])
+
+
+def test_scientific_notation_for_the_prose():
+    from pendulab.display import scientific
+
+    assert scientific(7.3e-4) == "7.3×10⁻⁴"
+    assert scientific(-2.7e-12) == "−2.7×10⁻¹²"
+    assert scientific(5.65e-9, 2) == "5.65×10⁻⁹"
+    assert scientific(0.0) == "0"
