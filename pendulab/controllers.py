@@ -505,7 +505,9 @@ def difference_equation(controller: ct.TransferFunction) -> tuple[np.ndarray, np
     return num / den[0], den / den[0]
 
 
-def format_difference_equation(controller: ct.TransferFunction, digits: int = 6) -> str:
+def format_difference_equation(
+    controller: ct.TransferFunction, digits: int = 6, *, unicode: bool = True
+) -> str:
     """The difference equation of a discrete ``C(z)`` as one line of text.
 
     Parameters
@@ -515,6 +517,10 @@ def format_difference_equation(controller: ct.TransferFunction, digits: int = 6)
     digits : int, default 6
         Significant digits of the printed coefficients; coefficients within
         ``10**-digits`` of 1 in magnitude are printed without a factor.
+    unicode : bool, default True
+        Write minus signs as Unicode minus (``−``), as the book prints them:
+        ``u[k] = −0.45 e[k] + 0.4 e[k−1] + u[k−1]``. With False the text is
+        plain ASCII (``-``), e.g. for a comment in C code.
 
     Returns
     -------
@@ -522,12 +528,13 @@ def format_difference_equation(controller: ct.TransferFunction, digits: int = 6)
         ``"u[k] = ..."`` in terms of ``e[k-i]`` and ``u[k-i]``.
     """
     b, a = difference_equation(controller)
+    minus = "−" if unicode else "-"
 
     def term(coefficient, signal, lag, first):
         if coefficient == 0:
             return ""
-        sign = "-" if coefficient < 0 else ("" if first else "+")
-        index = "k" if lag == 0 else f"k-{lag}"
+        sign = minus if coefficient < 0 else ("" if first else "+")
+        index = "k" if lag == 0 else f"k{minus}{lag}"
         magnitude = (
             ""
             if np.isclose(abs(coefficient), 1.0, rtol=0, atol=10.0**-digits)
@@ -540,7 +547,7 @@ def format_difference_equation(controller: ct.TransferFunction, digits: int = 6)
 
     parts = []
     for lag, coefficient in enumerate(b):
-        parts.append(term(coefficient, "e", lag, not parts))
+        parts.append(term(coefficient, "e", lag, not any(parts)))
     for lag, coefficient in enumerate(a[1:], start=1):
         parts.append(term(-coefficient, "u", lag, not any(parts)))
     return "u[k] = " + "".join(p for p in parts if p).strip()

@@ -275,7 +275,7 @@ def test_difference_equation_pads_the_numerator():
 def parse_terms(text: str) -> dict[tuple[str, int], float]:
     """``{(signal, lag): coefficient}`` from ``u[k] = c e[k] + c e[k-1] + c u[k-1]`` (a bare signal
     is 1)."""
-    left, right = text.split("=")
+    left, right = text.replace("−", "-").split("=")
     assert left.strip() == "u[k]"
     terms = {}
     pattern = r"([+-]?)\s*(\d+(?:\.\d*)?(?:e[+-]?\d+)?)?\s*([eu])\[k(?:-(\d+))?\]"
@@ -290,13 +290,28 @@ def parse_terms(text: str) -> dict[tuple[str, int], float]:
 def test_format_difference_equation_of_the_backward_pi():
     text = format_difference_equation(PID(kp=KP, ki=KI).discretize(TS, "backward_diff"))
     assert "\n" not in text
-    assert text.startswith("u[k] = -0.45 e[k] + 0.4 e[k-1]")
+    assert text.startswith("u[k] = −0.45 e[k] + 0.4 e[k−1]")
     assert parse_terms(text) == {("e", 0): -0.45, ("e", 1): 0.4, ("u", 1): 1.0}
 
 
 def test_format_difference_equation_exact_text():
     text = format_difference_equation(PID(kp=KP, ki=KI).discretize(TS, "backward_diff"))
+    assert text == "u[k] = −0.45 e[k] + 0.4 e[k−1] + u[k−1]"
+
+
+def test_format_difference_equation_plain_ascii():
+    """For C code and other ASCII contexts: the same text with ``-``, no Unicode at all."""
+    Cz = PID(kp=KP, ki=KI).discretize(TS, "backward_diff")
+    text = format_difference_equation(Cz, unicode=False)
     assert text == "u[k] = -0.45 e[k] + 0.4 e[k-1] + u[k-1]"
+    assert text.isascii()
+    assert format_difference_equation(Cz).replace("−", "-") == text
+
+
+def test_format_difference_equation_without_a_direct_term():
+    # 2/(4z - 1) = 0.5 z^-1/(1 - 0.25 z^-1): the first term written has no leading "+".
+    text = format_difference_equation(ct.tf([2.0], [4.0, -1.0], TS))
+    assert text == "u[k] = 0.5 e[k−1] + 0.25 u[k−1]"
 
 
 def test_format_difference_equation_other_signs():
@@ -307,7 +322,7 @@ def test_format_difference_equation_other_signs():
     assert parse_terms(text) == {("e", 0): -0.9, ("e", 1): 0.7, ("u", 1): 0.5}
     text = format_difference_equation(PID(kp=KP, kd=KD).discretize(TS, "tustin"))
     assert parse_terms(text) == {("e", 0): -2.4, ("e", 1): 1.6, ("u", 1): -1.0}
-    assert format_difference_equation(PID(kp=KP).discretize(TS, "tustin")) == "u[k] = -0.4 e[k]"
+    assert format_difference_equation(PID(kp=KP).discretize(TS, "tustin")) == "u[k] = −0.4 e[k]"
 
 
 # --------------------------------------------------------------------------- anti-windup and

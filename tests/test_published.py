@@ -7,6 +7,7 @@ numbers, never by calling the function under test a second way.
 from __future__ import annotations
 
 import math
+import re
 
 import numpy as np
 import pytest
@@ -113,11 +114,71 @@ def test_comparison_table_statuses():
         "status",
     ]
     assert list(frame["tolerance"])[:2] == ["±0.5 %", "±0.5 %"]
-    # Ours is rounded to one digit more than the report prints (4 decimals for -8.9646).
-    assert list(frame["ours"])[3] == "−8.96460"
+    # Ours is rounded to one digit more than the report prints (4 decimals for -8.9646), that
+    # digit dropped when it is a trailing zero: -8.96460 is written -8.9646.
+    assert list(frame["ours"])[3] == "−8.9646"
+    assert list(frame["ours"])[2] == format_value(pole.value * (1 + 3.0 * pole.tolerance), 5)
     markdown = table.to_markdown()
     assert markdown.startswith(":::{table} A test.\n:name: tbl-test")
-    assert "| **−8.96460** |" in markdown and "⁵ the document disagrees" in markdown
+    assert "| **−8.9646** |" in markdown and "⁵ the document disagrees" in markdown
+
+
+def test_ours_has_one_digit_more_than_printed_without_a_trailing_zero():
+    def ours(key, value):
+        return comparison_table([(key, value)]).frame["ours"][0]
+
+    # 1.3025 is printed with 4 decimals: ours gets 5, unless the fifth is a zero ...
+    assert ours("servo.settling_time", 0.44512) == "0.44512"
+    assert ours("servo.settling_time", 0.445) == "0.4450"  # not 0.44500
+    # ... and never fewer than the printed 4: a digit that matters is not hidden.
+    assert ours("servo.settling_time", 0.44999) == "0.44999"
+    assert ours("pendulum.a0", 62.0) == "62.00"  # printed 62.04
+    # A printed integer ("5", "100", "8"): one decimal, dropped if ours has none ...
+    assert ours("control.calibration_samples", 100.0) == "100"
+    assert ours("control.pi_reference", 5.0) == "5"
+    # ... but not if it merely rounds to zero: 4.97 is 5.0 to the rule's precision.
+    assert ours("control.pi_reference", 4.97) == "5.0"
+    assert ours("servo.settling_time", 0.445004) == "0.44500"
+    assert ours("limits.crossover_30deg", 8.055) == "8.1"
+    # A symbolic printed value has no decimals of its own: two, enough for a 5 % tolerance.
+    assert ours("ranges.command_limit", math.pi / 3) == "1.05"
+    assert ours("steps.small", math.pi / 9) == "0.35"
+    # Complex: the extra digit goes only where both parts end in zero.
+    assert ours("pendulum.discrete_pole", 0.9951 + 0.0785j) == "0.9951 + 0.0785j"
+    assert ours("pendulum.discrete_pole", 0.9951 + 0.07853j) == "0.99510 + 0.07853j"
+    # A table printed with its trailing zero (1.20 %) keeps it.
+    assert comparison_table([("table1.minus_pi_6", 1.2)]).frame["published"][0] == "1.20"
+
+
+def test_recomputed_values_follow_the_same_precision():
+    frame = consistency_table().frame
+    a1 = frame[frame["quantity"].str.startswith("denominator coefficient")]
+    assert list(a1["recomputed"]) == ["0.3584"]  # 2 x 0.1792 = 0.35840
+    pole = frame[frame["quantity"].str.startswith("continuous pole, real")]
+    assert list(pole["recomputed"]) == ["−0.18032"]
+
+
+def test_comparison_and_claims_notes_are_written_with_unicode():
+    table = comparison_table(
+        [
+            ("servo.settling_time", 0.445, "the report's t_s is inconsistent", "from t = 0"),
+            ("limits.total_delay", 0.065, None, "worst dead time + Ts/2"),
+        ]
+    )
+    assert table.notes == ["the report's tₛ is inconsistent"]
+    assert list(table.frame["method"]) == ["from t = 0", "worst dead time + Tₛ/2"]
+    claims = claims_table(
+        [
+            ("p.stable", "critical |kp| = 0.523", True),
+            ("pi.u_ramps", "S_u has a pole at the origin (k_i r = -0.0436)", True),
+            ("pd.formula", "the derivative term is kd s; 'ki s' is a typo", False),
+        ]
+    )
+    assert claims.notes == [
+        "critical |kₚ| = 0.523",
+        "Sᵤ has a pole at the origin (kᵢ r = −0.0436)",
+        "the derivative term is $k_d$ s; 'kᵢ s' is a typo",
+    ]
 
 
 def test_a_note_is_written_once():
@@ -370,3 +431,43 @@ def test_pretty_formulas_use_unicode():
     assert pretty("sqrt(alpha - beta^2/4)") == "√(α − β²/4)"
     assert pretty("p = -4 / t_s") == "p = −4 / tₛ"
     assert pretty("tfest poles") == "tfest poles"  # words are left alone
+    # Subscripts Unicode has; MyST math for those it lacks; gains and Ts as they are typed.
+    assert pretty("S_u, k_i r, |kp|, ki, Ts/2, omega_n^2") == "Sᵤ, kᵢ r, |kₚ|, kᵢ, Tₛ/2, ωₙ²"
+    assert pretty("kd = -0.01 and -p_c") == "$k_d$ = −0.01 and −$p_c$"
+    assert pretty("theta and phi, pi/6") == "θ and φ, π/6"
+    # Identifiers and inline math are left alone.
+    assert pretty("plant_step_plus_pi_6") == "plant_step_plus_pi_6"
+    assert pretty("$-\\alpha/2$ and -alpha/2") == "$-\\alpha/2$ and −α/2"
+
+
+def test_published_texts_are_not_ascii_maths():
+    """Descriptions, claims, formulas and findings use Unicode or MyST math, not ASCII maths."""
+    from pendulab.published.tables import pretty
+
+    ascii_maths = re.compile(
+        r"\[\d,\]|\^\d|\b(alpha|beta|gamma|theta|tau|kp|ki|kd|sqrt|Ts)\b|\bc[12]\b"
+    )
+    texts = [v.description for v in VALUES.values()] + [c.text for c in CLAIMS.values()]
+    texts += [t for c in consistency_checks() for t in (c.how, c.finding)]
+    for text in texts:
+        outside_math = re.sub(r"\$[^$]*\$", "", text)
+        assert not ascii_maths.search(outside_math), text
+        assert text.count("$") % 2 == 0, text
+    # No quantity repeats its symbol: the state-space entries are named once, as formulas.
+    quantity = consistency_table().frame["quantity"]
+    assert "pendulum stiffness $A_{21} = -g/l$" in set(quantity)
+    assert pretty("roots of $z^2 + a z + b$") == "roots of $z^2 + a z + b$"
+
+
+def test_units_of_the_numerators_are_those_of_gamma():
+    # K is dimensionless, so K gamma has the unit of gamma (1/s^2), as have B2 and B4.
+    for key in ("plant.numerator", "ss.B2", "ss.B4", "control.ghat_numerator"):
+        assert get(key).unit == get("servo.gain").unit == "1/s²", key
+    for key, unit in {
+        "ss.A21": "1/s²",
+        "ss.A22": "1/s",
+        "ss.A23": "1/s²",
+        "ss.A24": "1/s",
+    }.items():
+        assert get(key).unit == unit
+    assert get("control.kd").unit == "s" and get("control.ki").unit == "1/s"

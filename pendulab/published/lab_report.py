@@ -166,7 +166,7 @@ _ENTRIES = [
         -19.0476,
         "rad/s",
         "§2.4.1",
-        "servo pole in the first expression of G(s)",
+        "servo pole in the first expression of $G(s)$",
         symbol="$p$",
     ),
     _lab(
@@ -174,27 +174,36 @@ _ENTRIES = [
         240.9646,
         "1/s²",
         "§2.4.1",
-        "numerator factor of the first expression of G(s), times K",
+        "factor of $K$ in the numerator of the first expression of $G(s)$",
         symbol="$\\gamma$",
     ),
     _lab(
         "plant.numerator",
         -222.15,
-        "rad/s²",
+        "1/s²",
         "§2.4.1",
-        "numerator of G(s)",
+        "numerator of $G(s)$",
         symbol="$K\\gamma$",
         calibrated=True,
     ),
     # §2.4.2 state space (row, column from 1)
-    _lab("ss.A21", -61.8768, "1/s²", "§2.4.2", "A[2,1] = -g/l", symbol="$A_{21}$"),
-    _lab("ss.A22", -0.3136, "1/s", "§2.4.2", "A[2,2] = -b/(m l²)", symbol="$A_{22}$"),
-    _lab("ss.A23", 222.1301, "1/s²", "§2.4.2", "A[2,3] = -K alpha", symbol="$A_{23}$"),
-    _lab("ss.A24", 26.9333, "1/s", "§2.4.2", "A[2,4] = -K beta", symbol="$A_{24}$"),
-    _lab("ss.A43", -272.0799, "1/s²", "§2.4.2", "A[4,3] = -alpha", symbol="$A_{43}$"),
-    _lab("ss.A44", -38.9897, "1/s", "§2.4.2", "A[4,4] = -beta", symbol="$A_{44}$"),
-    _lab("ss.B2", -222.1488, "rad/s²", "§2.4.2", "B[2] = K gamma", symbol="$B_2$"),
-    _lab("ss.B4", 240.9646, "rad/s²", "§2.4.2", "B[4] = gamma", symbol="$B_4$"),
+    _lab("ss.A21", -61.8768, "1/s²", "§2.4.2", "pendulum stiffness", symbol="$A_{21} = -g/l$"),
+    _lab("ss.A22", -0.3136, "1/s", "§2.4.2", "pendulum damping", symbol="$A_{22} = -b/(m l^2)$"),
+    _lab(
+        "ss.A23", 222.1301, "1/s²", "§2.4.2", "coupling to the arm", symbol="$A_{23} = -K\\alpha$"
+    ),
+    _lab(
+        "ss.A24",
+        26.9333,
+        "1/s",
+        "§2.4.2",
+        "coupling to the arm's rate",
+        symbol="$A_{24} = -K\\beta$",
+    ),
+    _lab("ss.A43", -272.0799, "1/s²", "§2.4.2", "servo stiffness", symbol="$A_{43} = -\\alpha$"),
+    _lab("ss.A44", -38.9897, "1/s", "§2.4.2", "servo damping", symbol="$A_{44} = -\\beta$"),
+    _lab("ss.B2", -222.1488, "1/s²", "§2.4.2", "input to the pendulum", symbol="$B_2 = K\\gamma$"),
+    _lab("ss.B4", 240.9646, "1/s²", "§2.4.2", "input to the servo", symbol="$B_4 = \\gamma$"),
     # §2.4.3 delay (the truth's worst dead time is 0.06 s)
     _lab(
         "delay.worst",
@@ -229,8 +238,7 @@ _ENTRIES = [
         1.0,
         "s",
         "§2.4.4, Table 1",
-        "time of the steps, h(t - 1)",
-        symbol="$t$",
+        "time of the steps, the 1 s of $h(t - 1)$",
         printed="1",
     ),
     _lab("table1.window", 5.0, "s", "§2.4.4, Table 1 caption", "window of the error", printed="5"),
@@ -242,10 +250,24 @@ _ENTRIES = [
         "window of the error, as the header prints it",
         printed="0,5",
     ),
-    _lab("table1.plus_pi_6", 2.53, "%", "§2.4.4, Table 1", "error, u = +π/6"),
-    _lab("table1.minus_pi_6", 1.20, "%", "§2.4.4, Table 1", "error, u = -π/6"),
-    _lab("table1.minus_pi_9", 6.90, "%", "§2.4.4, Table 1", "error, u = -π/9"),
-    _lab("table1.plus_pi_9", 13.04, "%", "§2.4.4, Table 1", "error, u = +π/9"),
+    _lab("table1.plus_pi_6", 2.53, "%", "§2.4.4, Table 1", "error of the $u = +\\pi/6$ step"),
+    _lab(
+        "table1.minus_pi_6",
+        1.20,
+        "%",
+        "§2.4.4, Table 1",
+        "error of the $u = -\\pi/6$ step",
+        printed="1.20",
+    ),
+    _lab(
+        "table1.minus_pi_9",
+        6.90,
+        "%",
+        "§2.4.4, Table 1",
+        "error of the $u = -\\pi/9$ step",
+        printed="6.90",
+    ),
+    _lab("table1.plus_pi_9", 13.04, "%", "§2.4.4, Table 1", "error of the $u = +\\pi/9$ step"),
     # §3.1 design limits
     _lab(
         "limits.total_delay", 0.065, "s", "§3.1", "dead time plus half a sample", symbol="$\\tau$"
@@ -273,10 +295,9 @@ _ENTRIES = [
     _lab(
         "control.ghat_numerator",
         -222.15,
-        "rad/s²",
+        "1/s²",
         "§3.2",
-        "numerator of Ĝ(s) as printed",
-        symbol="$\\hat G$",
+        "numerator of $\\hat G(s)$, as printed",
     ),
     _lab("control.kp", -0.4, "", "§3.3", "proportional gain", symbol="$k_p$"),
     _lab("control.ki", -5.0, "1/s", "§3.4", "integral gain", symbol="$k_i$"),
@@ -323,13 +344,16 @@ def _check(key: str, recomputed, how: str, finding: str, tolerance: float = 0.00
 
 _CLAIMS = [
     PublishedClaim(
-        "p.stable", LAB_REPORT, "§3.3", "kp = -0.4 stabilizes the plant, with its delay"
+        "p.stable", LAB_REPORT, "§3.3", "$k_p = -0.4$ stabilizes the plant, with its delay"
     ),
     PublishedClaim(
-        "pi.theta_returns", LAB_REPORT, "§3.4.1", "after a 5° reference step, theta returns to 0"
+        "pi.theta_returns",
+        LAB_REPORT,
+        "§3.4.1",
+        "after a 5° reference step, $\\theta$ returns to 0",
     ),
     PublishedClaim(
-        "pi.u_ramps", LAB_REPORT, "§3.4.1", "the command u then varies linearly with time"
+        "pi.u_ramps", LAB_REPORT, "§3.4.1", "the command $u$ then varies linearly with time"
     ),
     PublishedClaim(
         "pi.bias_drift",
@@ -339,7 +363,7 @@ _CLAIMS = [
         "averaging the first 100 samples fixes it",
     ),
     PublishedClaim(
-        "pd.stable", LAB_REPORT, "§3.5", "the PD loop (kd = -0.01) is stable (Fig. 15)"
+        "pd.stable", LAB_REPORT, "§3.5", "the PD loop ($k_d = -0.01$) is stable (Fig. 15)"
     ),
     PublishedClaim(
         "pd.noise",
@@ -347,7 +371,7 @@ _CLAIMS = [
         "§3.5",
         "the derivative amplifies measurement noise; regularizing poles would reduce it",
     ),
-    PublishedClaim("pd.formula", LAB_REPORT, "§3.5", "the PD controller is C(s) = kp + ki s"),
+    PublishedClaim("pd.formula", LAB_REPORT, "§3.5", "the PD controller is $C(s) = k_p + k_i s$"),
 ]
 
 #: Every claim of the lab report, by key.
@@ -385,104 +409,105 @@ def consistency_checks(section: str | None = None) -> list[ConsistencyCheck]:
         _check(
             "pendulum.discrete_pole",
             complex(z),
-            "roots of z^2 - c1 z - c2",
-            "The discrete poles follow from the printed AR coefficients.",
+            "roots of $z^2 + a z + b$",
+            "The discrete poles follow from the printed AR coefficients $-a$ and $-b$.",
         ),
         _check(
             "pendulum.pole_real",
             s.real,
-            "Re ln(z)/Ts = ln(b)/(2 Ts) from the printed b",
-            "The real part follows from the printed b within its rounding.",
+            "$\\mathrm{Re}\\,(\\ln z)/T_s = \\ln b/(2T_s)$ from the printed $b$",
+            "The real part follows from the printed $b$ within its rounding.",
             tolerance=rounding_real,
         ),
         _check(
             "pendulum.pole_imag",
             s.imag,
-            "Im ln(z)/Ts from the printed coefficients",
+            "$\\mathrm{Im}\\,(\\ln z)/T_s$ from the printed coefficients",
             "The imaginary part follows from the coefficients within rounding.",
         ),
         _check(
             "pendulum.a1",
             -2 * pole.real,
-            "-2 Re(p_c)",
+            "$-2\\,\\mathrm{Re}\\,p_c$",
             "The denominator's s coefficient is twice the pole's real part.",
         ),
         _check(
             "pendulum.a0",
             abs(pole) ** 2,
-            "|p_c|^2",
+            "$|p_c|^2$",
             "The constant term is the squared pole magnitude.",
         ),
         _check(
             "servo.free_pole_real",
             -_value("servo.free_beta") / 2,
-            "-beta/2",
+            "$-\\beta/2$",
             "The tfest poles follow from its denominator.",
         ),
         _check(
             "servo.free_pole_imag",
             float(np.sqrt(_value("servo.free_alpha") - _value("servo.free_beta") ** 2 / 4)),
-            "sqrt(alpha - beta^2/4)",
+            "$\\sqrt{\\alpha - \\beta^2/4}$",
             "The tfest poles follow from its denominator.",
         ),
         _check(
             "servo.pole",
             -4.0 / settling,
-            "p = -4 / t_s with the printed t_s",
-            f"The printed t_s = {settling} s gives p = {-4 / settling:.3f} rad/s, not "
-            f"{servo_pole}; p = {servo_pole} needs t_s = {-4 / servo_pole:.4f} s, and even "
-            f"t_s measured from the step at 1 s (0.3025 s) gives {-4 / (settling - 1):.2f} rad/s.",
+            "$p = -4/t_s$ with the printed $t_s$",
+            f"The printed $t_s$ = {settling} s gives $p$ = {-4 / settling:.3f} rad/s, not "
+            f"{servo_pole}; $p$ = {servo_pole} needs $t_s$ = {-4 / servo_pole:.4f} s, and "
+            f"even $t_s$ measured from the step at 1 s (0.3025 s) gives "
+            f"{-4 / (settling - 1):.2f} rad/s.",
         ),
         _check(
             "plant.first_servo_pole",
             servo_pole,
             "the servo pole of §2.3.1",
-            "The first expression of G(s) in §2.4.1 uses (s + 19.0476)^2 (t_s = 0.21 s under "
-            "the same rule), the final one (s + 14.6789)^2: they are different models.",
+            "The first expression of $G(s)$ in §2.4.1 uses $(s + 19.0476)^2$ ($t_s$ = 0.21 s "
+            "under the same rule), the final one $(s + 14.6789)^2$: they are different models.",
         ),
         _check(
             "ss.A21",
             -(abs(pole) ** 2),
-            "-|p_c|^2 from §2.2.1",
-            "Row 2 of A uses -61.8768, not the -62.04 of the pendulum model.",
+            "$-|p_c|^2$ from §2.2.1",
+            "Row 2 of $A$ uses -61.8768, not the -62.04 of the pendulum model.",
         ),
         _check(
             "ss.A22",
             2 * pole.real,
-            "2 Re(p_c) from §2.2.1",
-            "Row 2 of A uses -0.3136, not the -0.3585 of the pendulum model.",
+            "$2\\,\\mathrm{Re}\\,p_c$ from §2.2.1",
+            "Row 2 of $A$ uses -0.3136, not the -0.3585 of the pendulum model.",
         ),
         _check(
             "ss.A43",
             -(servo_pole**2),
-            "-p^2 with p = -14.6789",
-            "Row 4 of A has alpha = 272.08, not p^2 = 215.47: its servo poles are real and "
-            "distinct (about -9.1 and -29.9 rad/s), not the double pole of §2.3.1.",
+            "$-p^2$ with $p$ = -14.6789",
+            "Row 4 of $A$ has $\\alpha$ = 272.08, not $p^2$ = 215.47: its servo poles are real "
+            "and distinct (about -9.1 and -29.9 rad/s), not the double pole of §2.3.1.",
         ),
         _check(
             "ss.A44",
             2 * servo_pole,
-            "2p with p = -14.6789",
-            "Row 4 of A has beta = 38.99, not -2p = 29.36.",
+            "$2p$ with $p$ = -14.6789",
+            "Row 4 of $A$ has $\\beta$ = 38.99, not $-2p$ = 29.36.",
         ),
         _check(
             "ss.A23",
             -K * A43,
-            "-K alpha with alpha from row 4",
-            f"Row 2 implies alpha = {_value('ss.A23') / -K:.2f}, row 4 says {A43:.2f}: "
+            "$-K\\alpha$ with $\\alpha$ from row 4",
+            f"Row 2 implies $\\alpha$ = {_value('ss.A23') / -K:.2f}, row 4 says {A43:.2f}: "
             "the matrix is not even consistent with itself.",
         ),
         _check(
             "ss.A24",
             -K * A44,
-            "-K beta with beta from row 4",
-            f"Row 2 implies beta = {_value('ss.A24') / -K:.2f}, row 4 says {A44:.2f}.",
+            "$-K\\beta$ with $\\beta$ from row 4",
+            f"Row 2 implies $\\beta$ = {_value('ss.A24') / -K:.2f}, row 4 says {A44:.2f}.",
         ),
         _check(
             "ss.B2",
             K * gamma,
-            "K gamma with K from §2.4.1",
-            "B agrees with the transfer function's numerator.",
+            "$K\\gamma$ with $K$ from §2.4.1",
+            "$B$ agrees with the transfer function's numerator.",
         ),
     ]
     dead_time = settling - 0.2725  # the dead time that makes -4 / (t_s - 1 s - dead time) = p
@@ -491,38 +516,38 @@ def consistency_checks(section: str | None = None) -> list[ConsistencyCheck]:
         _check(
             "servo.pole",
             -4.0 / (settling - 1.03),
-            "p = -4 / (t_s - 1.03 s): t_s read from the start of the recording",
-            "A hypothesis that explains the published pole: the printed t_s counted from "
+            "$p = -4/(t_s - 1.03\\,\\mathrm{s})$, with $t_s$ read from the start of the recording",
+            "A hypothesis that explains the published pole: the printed $t_s$ counted from "
             "the start of the recording, minus the step at 1 s and about "
-            f"{1000 * (dead_time - 1):.0f} ms of dead time, gives the published p.",
+            f"{1000 * (dead_time - 1):.0f} ms of dead time, gives the published $p$.",
             tolerance=0.001,
         ),
         _check(
             "limits.pade_validity",
             1.0 / tau,
-            "1 / tau with tau = 0.065 s",
-            "The 15.38 rad/s is exactly 1/tau: an inversion of the published delay, not a "
+            "$1/\\tau$ with $\\tau$ = 0.065 s",
+            "The 15.38 rad/s is exactly $1/\\tau$: an inversion of the published delay, not a "
             "property of the Padé approximation.",
         ),
         _check(
             "limits.crossover_30deg",
             float(np.deg2rad(_value("limits.phase_budget")) / tau),
-            "30° / tau",
-            "The rule's crossover follows from the published tau; the report rounds it to 8.",
+            "$30^\\circ/\\tau$",
+            "The rule's crossover follows from the published $\\tau$; the report rounds it to 8.",
             tolerance=0.5 / 8.0,
         ),
         _check(
             "control.ghat_numerator",
             -_value("plant.numerator"),
-            "Ĝ = -G (§3.1) with G's numerator -222.15",
-            "§3.1 defines Ĝ = -G, whose numerator is +222.15, but §3.2 prints Ĝ with -222.15: "
-            "the sign is that of G.",
+            "$\\hat G = -G$ (§3.1) with the numerator -222.15 of $G$",
+            "§3.1 defines $\\hat G = -G$, whose numerator is +222.15, but §3.2 prints $\\hat G$ "
+            "with -222.15: the sign is that of $G$.",
         ),
         _check(
             "plant.first_numerator",
             _value("servo.gain"),
-            "gamma of §2.3.1",
-            "The first expression's numerator factor is the servo's gamma.",
+            "$\\gamma$ of §2.3.1",
+            "The first expression's numerator factor is the servo's $\\gamma$.",
         ),
         _check(
             "table1.header_window",

@@ -9,6 +9,7 @@ numbered, captioned MyST table (``:name:`` makes it a target for
 
 from __future__ import annotations
 
+import math
 import re
 from dataclasses import dataclass, field
 
@@ -44,29 +45,68 @@ def _unit(unit: str) -> str:
     return "".join(out)
 
 
-_GREEK = {"alpha": "α", "beta": "β", "gamma": "γ", "tau": "τ", "zeta": "ζ", "omega": "ω"}
+_GREEK = {
+    "alpha": "α",
+    "beta": "β",
+    "gamma": "γ",
+    "theta": "θ",
+    "phi": "φ",
+    "sigma": "σ",
+    "tau": "τ",
+    "zeta": "ζ",
+    "omega": "ω",
+    "pi": "π",
+}
+
+# The letters and digits Unicode has as subscripts (there is no subscript c, d, ...).
+_SUBSCRIPTS = dict(zip("0123456789aehijklmnoprstuvx", "₀₁₂₃₄₅₆₇₈₉ₐₑₕᵢⱼₖₗₘₙₒₚᵣₛₜᵤᵥₓ", strict=True))
+
+# Controller gains and sample time as they are typed: kp, ki, kd, Ts.
+_NAMES = {"kp": "k_p", "ki": "k_i", "kd": "k_d", "Ts": "T_s"}
+
+
+def _subscript(match: re.Match) -> str:
+    letter, index = match.group(1), match.group(2)
+    if index in _SUBSCRIPTS:
+        return letter + _SUBSCRIPTS[index]
+    return f"${letter}_{index}$"  # no Unicode subscript: MyST inline math
+
+
+def _pretty_plain(text: str) -> str:
+    for word, letter in _GREEK.items():
+        text = re.sub(rf"\b{word}(?=_[a-z0-9]\b|\b)", letter, text)
+    for word, name in _NAMES.items():
+        text = re.sub(rf"\b{word}\b", name, text)
+    text = re.sub(r"\bsqrt\(", "√(", text)
+    text = text.replace(" - ", " − ")
+    # A minus sign: after a space, an opening bracket or an operator, before a number or symbol.
+    text = re.sub(r"(^|[\s(=,])-(?=[\d.(|a-zA-Zα-ωĜ])", r"\1−", text)
+    text = re.sub(r"\b([A-Za-zα-ω])_([a-z0-9])\b", _subscript, text)
+    return re.sub(r"\^([0-9])\b", lambda m: m.group(1).translate(_SUPERSCRIPTS), text)
 
 
 def pretty(text: str) -> str:
     """Plain-text formulas with Unicode: ``-p^2`` as ``−p²``, ``t_s`` as ``tₛ``, ``tau`` as ``τ``.
 
+    Greek letters spelled out, subscripts (``S_u``, ``k_i``, and the gains
+    ``kp``, ``ki``, ``kd`` and sample time ``Ts`` as typed), squares and
+    minus signs become Unicode; a subscript Unicode lacks (``kd``, ``p_c``)
+    becomes MyST inline math (``$k_d$``). Inline math already in the text
+    (``$...$``) is left as it is.
+
     Parameters
     ----------
     text : str
-        A note or formula written in ASCII.
+        A note or formula written in ASCII, possibly with MyST inline math.
 
     Returns
     -------
     str
     """
-    for word, letter in _GREEK.items():
-        text = re.sub(rf"\b{word}\b", letter, text)
-    text = re.sub(r"\^2\b", "²", text)
-    text = re.sub(r"\bt_s\b", "tₛ", text)
-    text = re.sub(r"\bsqrt\(", "√(", text)
-    text = text.replace(" - ", " − ")
-    # A minus sign: after a space, an opening bracket or an operator, before a number or symbol.
-    return re.sub(r"(^|[\s(=,])-(?=[\d.(|a-zA-Zα-ωĜ])", r"\1−", text)
+    pieces = re.split(r"(\$[^$]*\$)", text)
+    return "".join(
+        piece if index % 2 else _pretty_plain(piece) for index, piece in enumerate(pieces)
+    )
 
 
 def _number(value: float, decimals: int) -> str:
@@ -97,6 +137,49 @@ def format_value(value: float | complex, decimals: int) -> str:
         return _number(value.real, decimals)
     sign = "+" if value.imag >= 0 else "−"
     return f"{_number(value.real, decimals)} {sign} {_number(abs(value.imag), decimals)}j"
+
+
+def _is_number(text: str) -> bool:
+    try:
+        float(text.replace(",", "."))
+    except ValueError:
+        return False
+    return True
+
+
+def _trim(text: str, keep: int) -> str:
+    """Drop trailing zeros of the fraction, keeping at least ``keep`` decimals."""
+    whole, _, fraction = text.partition(".")
+    fraction = fraction[:keep] + fraction[keep:].rstrip("0")
+    return f"{whole}.{fraction}" if fraction else whole
+
+
+def _reproduced(value: float | complex, entry) -> str:
+    """Ours (or a recomputed value) at the precision of the published one, plus one digit.
+
+    The extra digit is dropped where the value has no more digits (``0.445``,
+    printed ``1.3025``, as ``0.4450``, not ``0.44500``), never where it rounds
+    to a zero (``4.97``, printed ``5``, as ``5.0``), and never a digit of the
+    published precision. A symbolic printed value (``π/3``) has no precision: ours gets
+    two decimals, or more if the tolerance band is narrower than a rounding step.
+    """
+    if entry.printed and not _is_number(entry.printed):
+        band = abs(complex(entry.value)) * entry.tolerance
+        decimals = max(2, math.ceil(-math.log10(band))) if band > 0 else 2
+        return format_value(value, decimals)
+    decimals = entry.decimals
+    value = complex(value)
+    parts = [value.real] if value.imag == 0 else [value.real, abs(value.imag)]
+    texts = [_number(part, decimals + 1) for part in parts]
+    # The extra digit is left out only where the value has no more digits (0.445 = 0.4450...),
+    # not where it rounds to a zero (4.97 is 5.0, not 5).
+    step = 10.0**-decimals
+    if all(abs(part - round(part, decimals)) <= 1e-6 * step for part in parts):
+        texts = [_trim(text, decimals) for text in texts]
+    if len(texts) == 1:
+        return texts[0]
+    sign = "+" if value.imag >= 0 else "−"
+    return f"{texts[0]} {sign} {texts[1]}j"
 
 
 @dataclass(frozen=True)
@@ -227,7 +310,11 @@ def comparison_table(rows, *, label: str | None = None, caption: str = "") -> Pu
     A row within the value's tolerance is "reproduced", or "by construction"
     if the synthetic truth was calibrated to it; outside it is "differs", and
     one without a note is flagged "differs: unexplained" so that nothing is
-    hidden. Ours is rounded to one digit more than the document prints.
+    hidden. Ours is rounded to one digit more than the document prints, that
+    digit dropped where ours has no more digits (``0.4450``, not ``0.44500``);
+    a symbolic printed value
+    (``π/3``) gets two decimals, or more where the tolerance needs them. Notes
+    and methods are written with :func:`pretty`.
 
     Parameters
     ----------
@@ -255,7 +342,7 @@ def comparison_table(rows, *, label: str | None = None, caption: str = "") -> Pu
         status = row.status or (
             ("by construction" if entry.calibrated else "reproduced") if within else "differs"
         )
-        note = row.note
+        note = pretty(row.note) if row.note else None
         if status == "differs" and not note:
             note = "unexplained: no reason given"
         if status == "by construction" and not note:
@@ -265,13 +352,13 @@ def comparison_table(rows, *, label: str | None = None, caption: str = "") -> Pu
             "quantity": f"{entry.description} {entry.symbol}".strip(),
             "§": entry.section,
             "published": entry.printed or format_value(entry.value, decimals),
-            "ours": format_value(row.ours, decimals + 1),
+            "ours": _reproduced(row.ours, entry),
             "unit": _unit(entry.unit),
             "tolerance": f"±{100 * entry.tolerance:g} %",
             "status": f"{status} {notes.mark(note)}".strip(),
         }
         if with_method:
-            record["method"] = row.method or ""
+            record["method"] = pretty(row.method) if row.method else ""
         records.append(record)
     frame = pd.DataFrame.from_records(records)
     return PublishedTable(frame, notes.notes, label, caption, bold=("ours",))
@@ -293,7 +380,10 @@ def consistency_table(checks, *, label: str | None = None, caption: str = "") ->
     -------
     PublishedTable
         Columns: quantity, §, published, recomputed, how, status
-        (``consistent`` or ``inconsistent``, with the finding as a note).
+        (``consistent`` or ``inconsistent``, with the finding as a note);
+        the recomputed value has the precision of ``ours`` in
+        :func:`comparison_table`, the formula and finding go through
+        :func:`pretty`.
     """
     notes = _Notes()
     records = []
@@ -305,7 +395,7 @@ def consistency_table(checks, *, label: str | None = None, caption: str = "") ->
                 "quantity": f"{entry.description} {entry.symbol}".strip(),
                 "§": entry.section,
                 "published": entry.printed or format_value(entry.value, entry.decimals),
-                "recomputed": format_value(check.recomputed, entry.decimals + 1),
+                "recomputed": _reproduced(check.recomputed, entry),
                 "how": pretty(check.how),
                 "status": f"{status} {notes.mark(pretty(check.finding))}".strip(),
             }
@@ -331,7 +421,8 @@ def claims_table(rows, *, label: str | None = None, caption: str = "") -> Publis
     -------
     PublishedTable
         Columns: claim, §, status (``reproduced``, ``does not hold`` or
-        ``partly``); the evidence of each row is its note.
+        ``partly``); the evidence of each row is its note, written with
+        :func:`pretty`.
 
     Raises
     ------
@@ -350,7 +441,11 @@ def claims_table(rows, *, label: str | None = None, caption: str = "") -> Publis
             )
         status = {True: "reproduced", False: "does not hold", None: "partly"}[holds]
         records.append(
-            {"claim": claim.text, "§": claim.section, "status": f"{status} {notes.mark(evidence)}"}
+            {
+                "claim": claim.text,
+                "§": claim.section,
+                "status": f"{status} {notes.mark(pretty(evidence))}",
+            }
         )
     frame = pd.DataFrame.from_records(records, columns=["claim", "§", "status"])
     return PublishedTable(frame, notes.notes, label, caption)

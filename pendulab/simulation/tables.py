@@ -13,7 +13,10 @@ from ..controllers import PID
 from ..display import number
 from .loop_analysis import discrete_loop_poles, loop_crossings, loop_stability
 
-__all__ = ["crossings_table", "stability_table"]
+__all__ = ["METHOD_NAMES", "crossings_table", "stability_table"]
+
+#: How the tables name each discretization method of :data:`pendulab.controllers.METHODS`.
+METHOD_NAMES = {"backward_diff": "backward difference", "tustin": "Tustin", "zoh": "ZOH"}
 
 
 def crossings_table(loop: ct.LTI, delay: float, max_frequency: float = 150.0):
@@ -85,10 +88,11 @@ def stability_table(
     Returns
     -------
     pandas.DataFrame
-        One row per method and plant: controller, discretization, plant, the
+        One row per method and plant: controller, discretization (named for
+        reading: "backward difference", "Tustin", "ZOH"), plant, the
         :func:`~pendulab.simulation.loop_analysis.loop_stability` without and
-        with the dead time, and the largest closed-loop pole magnitude
-        ``|z|`` with the dead time (dimensionless).
+        with the dead time, and ``largest |z| with the dead time``, the largest
+        closed-loop pole magnitude with the dead time (dimensionless).
     """
     rows = []
     for method in methods:
@@ -100,13 +104,13 @@ def stability_table(
             rows.append(
                 {
                     "controller": pid.name,
-                    "discretization": method,
+                    "discretization": METHOD_NAMES.get(method, method),
                     "plant": name,
                     "no dead time": loop_stability(plant, Cz, 0),
                     f"{dead_time_samples} samples of dead time": loop_stability(
                         plant, Cz, dead_time_samples
                     ),
-                    "largest |z|": round(float(np.abs(poles[0])), 6),
+                    "largest |z| with the dead time": round(float(np.abs(poles[0])), 6),
                 }
             )
     return pd.DataFrame(rows)

@@ -33,5 +33,26 @@ def test_stability_table_skips_zoh_for_an_unfiltered_derivative():
         6,
         methods=("backward_diff", "tustin", "zoh"),
     )
-    assert list(table.discretization) == ["backward_diff", "tustin"]
+    # Methods are named for reading; the index the chapters set still works.
+    assert list(table.discretization) == ["backward difference", "Tustin"]
     assert list(table["6 samples of dead time"]) == ["stable", "unstable"]
+    indexed = table.set_index(["controller", "discretization", "plant"])
+    assert indexed.index.names == ["controller", "discretization", "plant"]
+
+
+def test_stability_table_names_zoh_and_says_the_pole_magnitude_is_with_the_dead_time():
+    plant = ct.ss(lab_report_transfer_function())
+    pid = PID(kp=-0.4, kd=-0.01, derivative_filter=0.02)
+    table = stability_table(pid, {"report": plant}, 0.01, 6, methods=("zoh",))
+    assert list(table.discretization) == ["ZOH"]
+    assert list(table.columns) == [
+        "controller",
+        "discretization",
+        "plant",
+        "no dead time",
+        "6 samples of dead time",
+        "largest |z| with the dead time",
+    ]
+    # The magnitude is that of the loop with the dead time: above 1 exactly when it is unstable.
+    magnitude = table["largest |z| with the dead time"].iloc[0]
+    assert (magnitude < 1) == (table["6 samples of dead time"].iloc[0] == "stable")
