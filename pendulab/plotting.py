@@ -115,7 +115,7 @@ def plot_series(
     t,
     series: dict,
     *,
-    ylabel: str = r"angle $\theta$ (deg)",
+    ylabel: str = r"angle $\theta$ (°)",
     degrees: bool = True,
     xlim=None,
     legend: bool = True,
@@ -130,7 +130,7 @@ def plot_series(
         Time (s), shared by every series.
     series : dict
         ``label -> values`` (rad); drawn in order, first as the recording.
-    ylabel : str, default r"angle $\theta$ (deg)"
+    ylabel : str, default r"angle $\theta$ (°)"
         Label of the vertical axis (mathtext, with its unit).
     degrees : bool, default True
         Convert radians to degrees for display.
@@ -173,7 +173,7 @@ def plot_response_grid(
     panels: list,
     *,
     ncols: int = 2,
-    ylabel: str = r"angle $\theta$ (deg)",
+    ylabel: str = r"angle $\theta$ (°)",
     degrees: bool = True,
     height: float = 2.6,
 ):
@@ -186,7 +186,7 @@ def plot_response_grid(
         ``"xlim"`` (s), as for :func:`plot_series`.
     ncols : int, default 2
         Panels per row.
-    ylabel : str, default r"angle $\theta$ (deg)"
+    ylabel : str, default r"angle $\theta$ (°)"
         Label of every vertical axis.
     degrees : bool, default True
         Convert radians to degrees for display.
@@ -258,7 +258,7 @@ def plot_noise_sensitivity(
             ax.fill_between(x, stats["min"], stats["max"], color=color, alpha=0.2, lw=0)
         if truth is not None:
             ax.axhline(truth, color=COLORS["reference"], ls=":", lw=1.0, label="noise-free value")
-        ax.set_xlabel(r"sensor noise std $\sigma$ (deg)")
+        ax.set_xlabel(r"sensor noise std $\sigma_n$ (°)")
         if sample_time is not None:
             ax.set_title(f"$T_s$ = {sample_time * 1000:g} ms")
     axes.flat[0].set_ylabel(ylabel)
@@ -303,7 +303,7 @@ def plot_local_damping(frame, lines: dict | None = None, curves: dict | None = N
     ):
         ax.plot(np.rad2deg(np.asarray(x)), y, color=color, lw=1.6, label=label)
     ax.set_xscale("log")
-    ax.set_xlabel(r"swing amplitude $A$ (deg)")
+    ax.set_xlabel(r"swing amplitude $A$ (°)")
     ax.set_ylabel(r"damping ratio $\zeta$")
     fig.legend(loc="outside lower center", ncols=2)
     return fig
@@ -377,7 +377,7 @@ def plot_bode(
     if phase_limits is not None:
         bottom.set_ylim(*phase_limits)
     top.set_ylabel(rf"magnitude $|{name}(j\omega)|$ (dB)")
-    bottom.set_ylabel(rf"phase $\angle {name}(j\omega)$ (deg)")
+    bottom.set_ylabel(rf"phase $\angle {name}(j\omega)$ (°)")
     bottom.set_xlabel(r"frequency $\omega$ (rad/s)")
     top.legend(**LEGEND_OUTSIDE)
     return fig
@@ -437,7 +437,7 @@ def plot_root_locus(loci, poles, zeros, *, marked: dict | None = None, xlim=None
         ax.set_xlim(*xlim)
     if ylim:
         ax.set_ylim(*ylim)
-    ax.set_xlabel(r"real part $\sigma$ (1/s)")
+    ax.set_xlabel(r"real part $\sigma$ (rad/s)")
     ax.set_ylabel(r"imaginary part $\omega$ (rad/s)")
     ax.legend(**LEGEND_OUTSIDE)
     return fig

@@ -144,7 +144,7 @@ def test_plot_series_lines_labels_and_degrees(no_warnings):
         np.testing.assert_allclose(line.get_xdata(), t)
         np.testing.assert_allclose(line.get_ydata(), np.rad2deg(values))
     assert ax.get_xlabel() == r"time $t$ (s)"
-    assert ax.get_ylabel() == r"angle $\theta$ (deg)"
+    assert ax.get_ylabel() == r"angle $\theta$ (°)"
     assert legend_labels(ax.get_legend()) == list(series)
     assert_legend_outside(fig, ax)
     # The first series is styled as the recording: thicker and translucent.
@@ -286,7 +286,7 @@ def test_plot_noise_sensitivity_one_panel(no_warnings):
     )
     assert len(ax.collections) == 3  # min-max bands
     assert ax.get_ylabel() == r"natural frequency $\omega_n$ (rad/s)"
-    assert ax.get_xlabel() == r"sensor noise std $\sigma$ (deg)"
+    assert ax.get_xlabel() == r"sensor noise std $\sigma_n$ (°)"
     assert len(fig.legends) == 1
     assert legend_labels(fig.legends[0]) == list(frame["estimator"].unique()) + [
         "noise-free value"
@@ -323,7 +323,7 @@ def test_plot_local_damping(no_warnings):
     np.testing.assert_allclose(lines[0].get_ydata(), [0.03, 0.02, 0.012])
     np.testing.assert_allclose(lines[1].get_ydata(), [0.02, 0.02])
     assert ax.get_xscale() == "log"
-    assert ax.get_xlabel() == r"swing amplitude $A$ (deg)"
+    assert ax.get_xlabel() == r"swing amplitude $A$ (°)"
     assert ax.get_ylabel() == r"damping ratio $\zeta$"
     assert legend_labels(fig.legends[0]) == [
         "recording, peak to peak",
@@ -369,7 +369,7 @@ def test_plot_bode(no_warnings):
     top, bottom = fig.axes
     assert top.get_xscale() == "log" and bottom.get_xscale() == "log"
     assert top.get_ylabel() == r"magnitude $|G(j\omega)|$ (dB)"
-    assert bottom.get_ylabel() == r"phase $\angle G(j\omega)$ (deg)"
+    assert bottom.get_ylabel() == r"phase $\angle G(j\omega)$ (°)"
     assert bottom.get_xlabel() == r"frequency $\omega$ (rad/s)"
     # 2 responses + the 0 dB line + 3 marks on top; 2 responses + 3 marks below.
     assert len(top.get_lines()) == 2 + 1 + 3
@@ -422,7 +422,7 @@ def test_plot_root_locus(no_warnings):
     assert ax.get_lines()[2].get_marker() == "x"
     assert ax.get_xlim() == pytest.approx((-3, 1)) and ax.get_ylim() == pytest.approx((-4, 4))
     assert legend_labels(ax.get_legend()) == ["open-loop poles", "zeros", "k = 5"]
-    assert ax.get_xlabel() == r"real part $\sigma$ (1/s)"
+    assert ax.get_xlabel() == r"real part $\sigma$ (rad/s)"
     assert_legend_outside(fig, ax)
     assert_no_grey_but_the_recording(fig)
 
