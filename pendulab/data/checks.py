@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import Protocol
 
 import numpy as np
 
@@ -16,8 +16,20 @@ from .errors import (
     TooFewSamplesError,
 )
 
-if TYPE_CHECKING:  # for annotations only: a recording is anything with columns, t and source
-    from .recording import Recording
+
+class RecordingLike(Protocol):
+    """What these checks need of a recording (:class:`pendulab.data.Recording` has it)."""
+
+    source: str
+
+    @property
+    def t(self) -> np.ndarray:
+        """Time (s)."""
+
+    def __getitem__(self, column: str) -> np.ndarray: ...
+
+    def __len__(self) -> int: ...
+
 
 __all__ = [
     "STEP_LEVEL_TOLERANCE",
@@ -57,7 +69,7 @@ class StepEvent:
         return self.final - self.initial
 
 
-def require_samples(recording: Recording, minimum: int, method: str) -> None:
+def require_samples(recording: RecordingLike, minimum: int, method: str) -> None:
     """Raise :class:`TooFewSamplesError` if ``recording`` has fewer than ``minimum`` rows.
 
     Parameters
@@ -80,7 +92,7 @@ def require_samples(recording: Recording, minimum: int, method: str) -> None:
         )
 
 
-def find_step(recording: Recording, column: str = "u") -> StepEvent:
+def find_step(recording: RecordingLike, column: str = "u") -> StepEvent:
     """Locate the single step in a command column.
 
     The step is the first sample whose distance from the initial level exceeds
@@ -142,7 +154,7 @@ def find_step(recording: Recording, column: str = "u") -> StepEvent:
 
 
 def require_oscillation(
-    recording: Recording,
+    recording: RecordingLike,
     column: str = "theta",
     minimum_crossings: int = 4,
     maximum_irregularity: float = 0.3,
@@ -189,7 +201,7 @@ def require_oscillation(
         )
 
 
-def require_response(recording: Recording, column: str, step: StepEvent) -> None:
+def require_response(recording: RecordingLike, column: str, step: StepEvent) -> None:
     """Raise :class:`NoResponseError` unless ``column`` moves after the step.
 
     The output must leave its pre-step level by more than six times the
