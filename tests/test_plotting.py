@@ -492,3 +492,25 @@ def test_plot_bode_dashes_later_curves_and_limits_the_phase():
     assert bottom.get_ylim() == (-360, 200)
     assert "L(j" in top.get_ylabel()
     plt.close(fig)
+
+
+def test_plot_root_locus_labels_repeated_roots_and_draws_the_inset():
+    poles = np.array([-14.0, -14.0, -0.2 + 7.9j, -0.2 - 7.9j])
+    zeros = np.array([0.0, 0.0])
+    loci = np.column_stack([poles, poles])
+    fig = plotting.plot_root_locus(
+        loci,
+        poles,
+        zeros,
+        xlim=(-40, 5),
+        ylim=(-80, 80),
+        asymptotes=(-14.2, np.array([np.pi / 2, 3 * np.pi / 2])),
+        inset=((-2, 1), (-9, 9)),
+    )
+    ax = fig.axes[0]
+    zoom = ax.child_axes[0]
+    texts = {t.get_text() for t in ax.texts} | {t.get_text() for t in zoom.texts}
+    assert {"double pole", "double zero"} <= texts
+    assert "asymptotes" in [line.get_label() for line in ax.lines]
+    assert zoom.get_xlim() == (-2, 1)
+    plt.close(fig)

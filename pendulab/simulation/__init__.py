@@ -30,6 +30,7 @@ from .loop_analysis import (
     loop_crossings,
     loop_is_stable,
     loop_stability,
+    root_locus_asymptotes,
 )
 from .sampled_loop import simulate_sampled_loop, simulate_tap
 from .tables import crossings_table, stability_table
@@ -45,6 +46,7 @@ __all__ = [
     "loop_is_stable",
     "LoopCrossings",
     "loop_crossings",
+    "root_locus_asymptotes",
     "discrete_delayed_plant",
     "delayed_loop_poles",
     "dominant_pole_magnitudes",

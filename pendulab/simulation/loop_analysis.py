@@ -29,6 +29,7 @@ __all__ = [
     "loop_is_stable",
     "LoopCrossings",
     "loop_crossings",
+    "root_locus_asymptotes",
 ]
 
 #: Poles within this distance of the unit circle count as on it (marginal).
@@ -282,3 +283,36 @@ def loop_crossings(
     pm = np.rad2deg(np.angle(-response(gain_crossovers))) if len(gain_crossovers) else np.zeros(0)
     gm = 1.0 / np.abs(response(phase_crossovers)) if len(phase_crossovers) else np.zeros(0)
     return LoopCrossings(gain_crossovers, pm, phase_crossovers, gm)
+
+
+def root_locus_asymptotes(loop: ct.LTI) -> tuple[float, np.ndarray]:
+    """Where the root-locus branches that leave for infinity go, for positive gains.
+
+    With ``n`` poles and ``m`` zeros, ``n - m`` branches leave along straight
+    lines through the centroid ``(sum(poles) - sum(zeros)) / (n - m)`` at the
+    angles ``(2k + 1) pi / (n - m)``.
+
+    Parameters
+    ----------
+    loop : control.LTI
+        The open-loop transfer function ``L(s)`` of a SISO loop.
+
+    Returns
+    -------
+    centroid : float
+        Where the asymptotes meet the real axis (rad/s).
+    angles : numpy.ndarray
+        Their angles (rad), in ``[0, 2 pi)``.
+
+    Raises
+    ------
+    ValueError
+        If the loop is not strictly proper (no branch leaves for infinity).
+    """
+    poles, zeros = np.asarray(loop.poles()), np.asarray(loop.zeros())
+    excess = len(poles) - len(zeros)
+    if excess <= 0:
+        raise ValueError("a loop with as many zeros as poles has no asymptotes")
+    centroid = float(np.real(np.sum(poles) - np.sum(zeros)) / excess)
+    angles = (2 * np.arange(excess) + 1) * np.pi / excess
+    return centroid, angles

@@ -530,3 +530,14 @@ def test_su_peak_gain_solves_the_peak_exactly():
     assert got == pytest.approx(expected, rel=1e-10)
     with pytest.raises(ValueError):
         su_peak_gain(FIRST_ORDER, p, (0.5, 1.0), frequencies=[w0])
+
+
+def test_root_locus_asymptotes_by_hand():
+    """Poles -1, -2, -3 and no zeros: centroid -2, angles 60, 180 and 300 degrees."""
+    from pendulab.simulation import root_locus_asymptotes
+
+    centroid, angles = root_locus_asymptotes(ct.tf([1.0], np.poly([-1.0, -2.0, -3.0])))
+    assert centroid == pytest.approx(-2.0, rel=1e-12)
+    np.testing.assert_allclose(np.rad2deg(angles), [60.0, 180.0, 300.0], rtol=1e-12)
+    with pytest.raises(ValueError, match="no asymptotes"):
+        root_locus_asymptotes(ct.tf([1.0, 1.0], [1.0, 2.0]))
