@@ -20,6 +20,7 @@ __all__ = [
     "peak_envelope",
     "settling_time",
     "level_crossings",
+    "reversal_fraction",
 ]
 
 
@@ -234,3 +235,25 @@ def level_crossings(
     fraction = v[i] / (v[i] - v[i + 1])
     crossing = axis[i] + fraction * (axis[i + 1] - axis[i])
     return np.exp(crossing) if log_x else crossing
+
+
+def reversal_fraction(x: np.ndarray) -> float:
+    """Fraction of samples at which a signal turns back: its increment changes sign.
+
+    A smooth signal turns back twice per period; a signal that alternates
+    every sample (a pole at ``z = -1``) turns back at nearly every sample.
+
+    Parameters
+    ----------
+    x : array_like
+        The samples (at least three).
+
+    Returns
+    -------
+    float
+        Between 0 and 1.
+    """
+    steps = np.sign(np.diff(np.asarray(x, dtype=float)))
+    if len(steps) < 2:
+        raise ValueError("reversal_fraction needs at least three samples")
+    return float(np.mean(steps[1:] != steps[:-1]))

@@ -19,6 +19,7 @@ from pendulab.signals import (
     level_crossings,
     peak_envelope,
     rest_value,
+    reversal_fraction,
     settling_time,
 )
 
@@ -173,3 +174,12 @@ def test_crossing_indices_and_count_oscillations_with_hysteresis():
     noisy = x + rng.uniform(-0.05, 0.05, x.size)
     assert count_oscillations(noisy) == 20
     assert count_oscillations(np.zeros(50)) == 0
+
+
+def test_reversal_fraction():
+    t = np.arange(2000) * 0.001
+    # A 5 Hz sine over 2 s: ten periods, two turns each.
+    assert reversal_fraction(np.sin(2 * np.pi * 5 * t)) == pytest.approx(20 / 1998, abs=1e-3)
+    assert reversal_fraction((-1.0) ** np.arange(100)) == 1.0
+    with pytest.raises(ValueError, match="three samples"):
+        reversal_fraction([1.0, 2.0])
