@@ -166,7 +166,10 @@ def test_comparison_and_claims_notes_are_written_with_unicode():
         ]
     )
     assert table.notes == ["the report's tₛ is inconsistent"]
-    assert list(table.frame["method"]) == ["from t = 0", "worst dead time + Tₛ/2"]
+    assert [q.rsplit(" (", 1)[1] for q in table.frame["quantity"]] == [
+        "from t = 0)",
+        "worst dead time + Tₛ/2)",
+    ]
     claims = claims_table(
         [
             ("p.stable", "critical |kp| = 0.523", True),
@@ -416,13 +419,14 @@ def test_lab_report_state_space_poles_and_transfer_function():
         assert complex(sys(s)) == pytest.approx(by_hand, rel=1e-9)
 
 
-def test_comparison_table_method_column_is_blank_where_a_row_gives_none():
+def test_comparison_table_writes_the_method_in_the_quantity_cell():
     table = comparison_table(
         [("servo.pole", -14.6789, None, "critically damped fit"), ("servo.gain", 240.9646)]
     )
-    assert list(table.frame["method"]) == ["critically damped fit", ""]
-    # Without any method the column is absent.
-    assert "method" not in comparison_table([("servo.gain", 240.9646)]).columns
+    quantities = list(table.frame["quantity"])
+    assert quantities[0].endswith("(critically damped fit)")
+    assert "(" not in quantities[1]
+    assert "method" not in table.columns  # seven columns: the table fits the page
 
 
 def test_pretty_formulas_use_unicode():

@@ -4,9 +4,11 @@ Unlike the AR(2) regression, whose regressors are noisy measurements, this
 fit puts the noise only on the measured side.
 
 A pendulum released at 20 degrees is not a linear oscillator: through
-``sin(theta)`` its frequency falls with the swing amplitude ``a``,
-``omega(a) = omega_0 (1 - a^2/16 + a^4/1024)`` (Lindstedt–Poincaré), and its
-waveform gains a third harmonic ``-a^3/192 cos(3 phi)``. A linear fit
+``sin(theta)`` its frequency falls with the amplitude ``a`` of the swing's
+fundamental, ``omega(a) = omega_0 (1 - a^2/16 + a^4/1024)`` (Lindstedt–Poincaré;
+in the peak amplitude ``A = a - a^3/192`` the same law reads
+``1 - A^2/16 + A^4/3072``), and its waveform gains a third harmonic
+``-a^3/192 cos(3 phi)``. A linear fit
 averages the chirp into a frequency biased by tens of its own standard
 deviations. The model fitted here carries both corrections, and the slightly
 amplitude-dependent viscous decay, with the swing amplitude taken from the

@@ -329,12 +329,12 @@ def comparison_table(rows, *, label: str | None = None, caption: str = "") -> Pu
     Returns
     -------
     PublishedTable
-        Columns: quantity, §, published, ours, unit, tolerance, status (and
-        method if any row gives one).
+        Columns: quantity, §, published, ours, unit, tolerance, status. A
+        row's method is written in its quantity cell, in parentheses, so that
+        the table keeps seven columns and fits the page.
     """
     rows = [_as_row(r) for r in rows]
     notes = _Notes()
-    with_method = any(r.method for r in rows)
     records = []
     for row in rows:
         entry = get(row.key)
@@ -348,8 +348,11 @@ def comparison_table(rows, *, label: str | None = None, caption: str = "") -> Pu
         if status == "by construction" and not note:
             note = "the synthetic truth was calibrated to this number (data/README.md)"
         decimals = entry.decimals
+        quantity = f"{entry.description} {entry.symbol}".strip()
+        if row.method:
+            quantity += f" ({pretty(row.method)})"
         record = {
-            "quantity": f"{entry.description} {entry.symbol}".strip(),
+            "quantity": quantity,
             "§": entry.section,
             "published": entry.printed or format_value(entry.value, decimals),
             "ours": _reproduced(row.ours, entry),
@@ -357,8 +360,6 @@ def comparison_table(rows, *, label: str | None = None, caption: str = "") -> Pu
             "tolerance": f"±{100 * entry.tolerance:g} %",
             "status": f"{status} {notes.mark(note)}".strip(),
         }
-        if with_method:
-            record["method"] = pretty(row.method) if row.method else ""
         records.append(record)
     frame = pd.DataFrame.from_records(records)
     return PublishedTable(frame, notes.notes, label, caption, bold=("ours",))
