@@ -427,40 +427,65 @@ class DiscretePID:
         """
         pid, Ts = self.pid, self.sample_time
         f = _c_float
+        has_i, has_d = pid.ki != 0, pid.kd != 0
+        filtered = has_d and self.alpha != 0
         if self.method == "backward_diff":
             increment = f"{f(pid.ki * Ts)} * e"
         elif self.method == "tustin":
             increment = f"{f(pid.ki * Ts * 0.5)} * (e + e_prev)"
         else:
             increment = f"{f(pid.ki * Ts)} * e_prev"
+        needs_previous = has_d or (has_i and self.method != "backward_diff")
+        # Only the states and terms this controller has: no dead integrator or derivative.
+        states = [
+            name
+            for name, used in (
+                ("integral", has_i),
+                ("derivative", filtered),
+                ("e_prev", needs_previous),
+            )
+            if used
+        ]
         lines = [
             f"/* {pid.name} controller, Ts = {Ts:g} s, {self.method}:",
             f"   kp = {pid.kp:g}, ki = {pid.ki:g} 1/s, kd = {pid.kd:g} s, "
             f"Tf = {pid.derivative_filter:g} s. */",
             f"float {function_name}(float e)",
             "{",
-            "    static float integral = 0.0f, derivative = 0.0f, e_prev = 0.0f;",
-            f"    float increment = {increment};",
-            "    float i_next = integral + increment;",
-            f"    float d_next = {f(self.alpha)} * derivative + {f(self.beta)} * (e - e_prev);",
-            f"    float u = {f(pid.kp)} * e + i_next + d_next;",
         ]
+        if states:
+            lines.append("    static float " + ", ".join(f"{n} = 0.0f" for n in states) + ";")
+        terms = [f"{f(pid.kp)} * e"]
+        if has_i:
+            lines += [
+                f"    float increment = {increment};",
+                "    float i_next = integral + increment;",
+            ]
+            terms.append("i_next")
+        if has_d:
+            memory = f"{f(self.alpha)} * derivative + " if filtered else ""
+            lines.append(f"    float d_next = {memory}{f(self.beta)} * (e - e_prev);")
+            terms.append("d_next")
+        lines.append(f"    float u = {' + '.join(terms)};")
         if pid.output_limit is not None:
             lines += [
                 f"    const float limit = {f(pid.output_limit)};  /* rad */",
                 "    if (u > limit || u < -limit) {",
-                "        /* clamping anti-windup: do not integrate further into saturation */",
-                "        if ((increment > 0.0f && u > 0.0f) || (increment < 0.0f && u < 0.0f)) {",
-                "            i_next = integral;",
-                "        }",
-                "        u = u > limit ? limit : -limit;",
-                "    }",
             ]
-        lines += [
-            "    integral = i_next; derivative = d_next; e_prev = e;",
-            "    return u;",
-            "}",
-        ]
+            if has_i:
+                lines += [
+                    "        /* clamping anti-windup: do not integrate further into saturation */",
+                    "        if ((increment > 0.0f && u > 0.0f) "
+                    "|| (increment < 0.0f && u < 0.0f)) {",
+                    "            i_next = integral;",
+                    "        }",
+                ]
+            lines += ["        u = u > limit ? limit : -limit;", "    }"]
+        updates = {"integral": "integral = i_next;", "derivative": "derivative = d_next;"}
+        updates["e_prev"] = "e_prev = e;"
+        if states:
+            lines.append("    " + " ".join(updates[n] for n in states))
+        lines += ["    return u;", "}"]
         return "\n".join(lines)
 
 

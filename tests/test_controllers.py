@@ -613,3 +613,18 @@ def test_tustin_of_an_unfiltered_pid_is_the_bilinear_substitution(pid):
     got_num, got_den = coefficients(pid.discretize(TS, "tustin"))
     np.testing.assert_allclose(got_den, den, rtol=1e-12, atol=1e-12)
     np.testing.assert_allclose(got_num, num, rtol=1e-12, atol=1e-12 * np.max(np.abs(num)))
+
+
+def test_c_code_has_only_the_terms_the_controller_has():
+    """A P or PD controller carries no integrator; backward-difference PI needs no e_prev."""
+    pd = PID(kp=-0.4, kd=-0.01, output_limit=np.pi / 3)
+    tustin = pd.implementation(0.01, "tustin").c_code()
+    assert "integral" not in tustin and "increment" not in tustin
+    # Tustin of an unfiltered derivative keeps its state (the pole at z = -1); backward
+    # difference without a filter has none.
+    assert "derivative = d_next;" in tustin
+    assert "derivative" not in pd.implementation(0.01, "backward_diff").c_code()
+    p_code = PID(kp=-0.4).implementation(0.01, "backward_diff").c_code()
+    assert "static" not in p_code and "e_prev" not in p_code
+    pi_code = PID(kp=-0.4, ki=-5.0).implementation(0.01, "backward_diff").c_code()
+    assert "e_prev" not in pi_code and "integral = i_next;" in pi_code
