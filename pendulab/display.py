@@ -19,6 +19,7 @@ __all__ = [
     "Math",
     "number",
     "complex_number",
+    "roots",
     "polynomial_latex",
     "tf_latex",
     "matrix_latex",
@@ -75,6 +76,42 @@ def complex_number(value: complex, digits: int = 3, pair: bool = False) -> str:
         return number(value.real, digits)
     sign = "±" if pair else ("+" if value.imag > 0 else "−")
     return f"{number(value.real, digits)} {sign} {number(abs(value.imag), digits)}j"
+
+
+def roots(values, digits: int = 3, zero_tolerance: float = 1e-9) -> str:
+    """Roots (poles or zeros) as one line: each conjugate pair once with ``±``, zeros as 0.
+
+    Parameters
+    ----------
+    values : array_like of complex
+        The roots (e.g. rad/s).
+    digits : int, default 3
+        Decimal places.
+    zero_tolerance : float, default 1e-9
+        Roots smaller than this in magnitude are written as ``0``.
+
+    Returns
+    -------
+    str
+        Sorted by real part, e.g. ``"−14.679 (×2), −0.180 ± 7.881j, 0"``
+        (a repeated root once, with its multiplicity); an empty string for no
+        roots.
+    """
+    values = np.asarray(values, dtype=complex)
+    values = np.sort_complex(np.where(np.abs(values) < zero_tolerance, 0.0, values))
+    texts = []
+    for r in values:
+        if r.imag < -0.5 * 10.0**-digits:
+            continue
+        pair = r.imag > 0.5 * 10.0**-digits
+        texts.append("0" if r == 0 else complex_number(r, digits, pair=pair))
+    shown = []
+    for text in texts:  # a repeated root once, with its multiplicity
+        if shown and shown[-1][0] == text:
+            shown[-1][1] += 1
+        else:
+            shown.append([text, 1])
+    return ", ".join(text if n == 1 else f"{text} (×{n})" for text, n in shown)
 
 
 _SUPERSCRIPTS = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")

@@ -21,6 +21,7 @@ __all__ = [
     "settling_time",
     "level_crossings",
     "reversal_fraction",
+    "alternation_amplitude",
 ]
 
 
@@ -257,3 +258,37 @@ def reversal_fraction(x: np.ndarray) -> float:
     if len(steps) < 2:
         raise ValueError("reversal_fraction needs at least three samples")
     return float(np.mean(steps[1:] != steps[:-1]))
+
+
+def alternation_amplitude(t: np.ndarray, x: np.ndarray, start: float, window: float) -> np.ndarray:
+    """Size of a sample-to-sample alternation: half the mean step, in consecutive windows.
+
+    A signal that alternates ``c ± a`` every sample (a pole at ``z = -1``)
+    steps by ``2a`` each sample, so half its mean absolute step is ``a``; a
+    smooth signal's steps are much smaller.
+
+    Parameters
+    ----------
+    t : array_like
+        Sample times (s), increasing.
+    x : array_like
+        The samples (any unit).
+    start : float
+        Time the first window starts (s).
+    window : float
+        Length of each window (s); windows that do not fit before ``t[-1]``
+        are dropped.
+
+    Returns
+    -------
+    numpy.ndarray
+        Half the mean absolute step in each window (unit of ``x``).
+    """
+    t = np.asarray(t, dtype=float)
+    half_step = np.abs(np.diff(np.asarray(x, dtype=float))) / 2
+    if window <= 0:
+        raise ValueError(f"window must be positive, got {window:g} s")
+    starts = np.arange(start, t[-1] - window + 1e-9, window)
+    if starts.size == 0:
+        raise ValueError(f"no window of {window:g} s fits between {start:g} s and {t[-1]:g} s")
+    return np.array([half_step[(t[1:] >= a) & (t[1:] < a + window)].mean() for a in starts])

@@ -12,6 +12,7 @@ from pendulab.display import (
     matrix_latex,
     number,
     polynomial_latex,
+    roots,
     tf_latex,
 )
 
@@ -62,3 +63,10 @@ def test_scientific_notation_for_the_prose():
     assert scientific(-2.7e-12) == "−2.7×10⁻¹²"
     assert scientific(5.65e-9, 2) == "5.65×10⁻⁹"
     assert scientific(0.0) == "0"
+
+
+def test_roots_write_pairs_once_repeats_with_multiplicity_and_zero_as_zero():
+    # The servo's double pole at p, a lightly damped pair and a root at the origin (to rounding).
+    values = [-14.679 + 1e-9j, -14.679 - 1e-9j, -0.18 + 7.881j, -0.18 - 7.881j, 3e-12]
+    assert roots(values) == "−14.679 (×2), −0.180 ± 7.881j, 0"
+    assert roots([]) == ""

@@ -475,3 +475,11 @@ def test_units_of_the_numerators_are_those_of_gamma():
     }.items():
         assert get(key).unit == unit
     assert get("control.kd").unit == "s" and get("control.ki").unit == "1/s"
+
+
+def test_value_is_the_number_of_the_entry():
+    from pendulab import published
+
+    assert published.value("control.kp") == published.get("control.kp").value == -0.4
+    with pytest.raises(KeyError, match="no published value 'nope'"):
+        published.value("nope")

@@ -13,6 +13,7 @@ import pytest
 from scipy.optimize import brentq
 
 from pendulab.signals import (
+    alternation_amplitude,
     count_oscillations,
     crossing_indices,
     extrema,
@@ -183,3 +184,20 @@ def test_reversal_fraction():
     assert reversal_fraction((-1.0) ** np.arange(100)) == 1.0
     with pytest.raises(ValueError, match="three samples"):
         reversal_fraction([1.0, 2.0])
+
+
+def test_alternation_amplitude_of_a_nyquist_oscillation():
+    # c + a (-1)^k steps by 2a every sample: half the mean step is a in every window.
+    t = np.arange(0.0, 2.0, 0.01)
+    x = 0.3 + 0.05 * (-1.0) ** np.arange(len(t))
+    amplitude = alternation_amplitude(t, x, 0.5, 0.25)
+    assert amplitude == pytest.approx(np.full(5, 0.05), rel=1e-12)
+    # A slow sine (1 Hz, amplitude 0.05) moves by at most 2 pi 0.05 0.01 / 2 per half step.
+    smooth = alternation_amplitude(t, 0.05 * np.sin(2 * np.pi * t), 0.0, 0.5)
+    assert np.all(smooth < 0.05 * np.pi * 0.01)
+
+
+def test_alternation_amplitude_refuses_windows_that_do_not_fit():
+    t = np.arange(0.0, 1.0, 0.01)
+    with pytest.raises(ValueError, match="no window"):
+        alternation_amplitude(t, t, 0.9, 0.5)

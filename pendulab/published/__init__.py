@@ -14,7 +14,7 @@ published numbers, which is how the documents' internal errors are found.
 from .lab_report import consistency_checks
 from .lab_report import state_space as lab_report_state_space
 from .lab_report import transfer_function as lab_report_transfer_function
-from .registry import CLAIMS, VALUES, get
+from .registry import CLAIMS, VALUES, get, value
 from .tables import PublishedTable, Row, claims_table, comparison_table, format_value
 from .tables import consistency_table as _consistency_table
 from .values import (
@@ -37,6 +37,7 @@ __all__ = [
     "VALUES",
     "CLAIMS",
     "get",
+    "value",
     "relative_difference",
     "Row",
     "PublishedTable",

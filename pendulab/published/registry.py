@@ -5,7 +5,7 @@ from __future__ import annotations
 from . import lab_report
 from .values import PublishedClaim, PublishedValue
 
-__all__ = ["VALUES", "CLAIMS", "get"]
+__all__ = ["VALUES", "CLAIMS", "get", "value"]
 
 #: Every published value, by key (the thesis' values join when its chapters land).
 VALUES: dict[str, PublishedValue] = {**lab_report.VALUES}
@@ -36,3 +36,19 @@ def get(key: str) -> PublishedValue:
         return VALUES[key]
     except KeyError:
         raise KeyError(f"no published value {key!r}") from None
+
+
+def value(key: str) -> float | complex:
+    """The number of the published value with this key, as :func:`get` finds it.
+
+    Parameters
+    ----------
+    key : str
+        Identifier of the value (a key of :data:`VALUES`).
+
+    Returns
+    -------
+    float or complex
+        The value, in the unit its entry states.
+    """
+    return get(key).value

@@ -33,7 +33,7 @@ from .loop_analysis import (
     root_locus_asymptotes,
 )
 from .sampled_loop import simulate_sampled_loop, simulate_tap
-from .tables import crossings_table, stability_table
+from .tables import METHOD_NAMES, crossings_table, stability_summary, stability_table
 
 __all__ = [
     "simulate_sampled_loop",
@@ -57,4 +57,6 @@ __all__ = [
     "su_peak_gain",
     "crossings_table",
     "stability_table",
+    "stability_summary",
+    "METHOD_NAMES",
 ]

@@ -13,7 +13,7 @@ from ..controllers import PID
 from ..display import number
 from .loop_analysis import discrete_loop_poles, loop_crossings, loop_stability
 
-__all__ = ["METHOD_NAMES", "crossings_table", "stability_table"]
+__all__ = ["METHOD_NAMES", "crossings_table", "stability_table", "stability_summary"]
 
 #: How the tables name each discretization method of :data:`pendulab.controllers.METHODS`.
 METHOD_NAMES = {"backward_diff": "backward difference", "tustin": "Tustin", "zoh": "ZOH"}
@@ -114,3 +114,46 @@ def stability_table(
                 }
             )
     return pd.DataFrame(rows)
+
+
+def stability_summary(
+    pid: PID,
+    plants: dict,
+    sample_time: float,
+    dead_time_samples: int,
+    methods=("backward_diff", "tustin"),
+    digits: int = 4,
+) -> pd.DataFrame:
+    """:func:`stability_table` for reading: indexed by what varies, ``|z|`` to ``digits``.
+
+    The controller, discretization and plant columns that take a single value
+    are dropped, and those that vary become the (unnamed) row index.
+
+    Parameters
+    ----------
+    pid : PID
+        The continuous controller design.
+    plants : dict
+        ``name -> continuous plant`` (command in rad to ``theta`` in rad).
+    sample_time : float
+        Sample time ``Ts`` (s).
+    dead_time_samples : int
+        Dead time of the loop (samples).
+    methods : iterable of str, default ("backward_diff", "tustin")
+        Discretizations to check.
+    digits : int, default 4
+        Decimal places of the largest ``|z|``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The stability without and with the dead time and the largest ``|z|``
+        (as text), indexed by the levels that vary (the plant if none does).
+    """
+    table = stability_table(pid, plants, sample_time, dead_time_samples, methods=methods)
+    largest = table.columns[-1]
+    table[largest] = table[largest].map(lambda z: number(z, digits))
+    levels = list(table.columns[:3])
+    keys = [c for c in levels if table[c].nunique() > 1] or [levels[2]]
+    table = table.drop(columns=[c for c in levels if c not in keys])
+    return table.set_index(keys).rename_axis([None] * len(keys))

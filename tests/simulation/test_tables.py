@@ -7,7 +7,12 @@ import numpy as np
 
 from pendulab.controllers import PID
 from pendulab.published import lab_report_transfer_function
-from pendulab.simulation import crossings_table, loop_crossings, stability_table
+from pendulab.simulation import (
+    crossings_table,
+    loop_crossings,
+    stability_summary,
+    stability_table,
+)
 
 
 def test_crossings_table_lists_every_crossing_below_the_limit():
@@ -56,3 +61,17 @@ def test_stability_table_names_zoh_and_says_the_pole_magnitude_is_with_the_dead_
     # The magnitude is that of the loop with the dead time: above 1 exactly when it is unstable.
     magnitude = table["largest |z| with the dead time"].iloc[0]
     assert (magnitude < 1) == (table["6 samples of dead time"].iloc[0] == "stable")
+
+
+def test_stability_summary_indexes_by_what_varies():
+    report = ct.ss(lab_report_transfer_function())
+    plants = {"report": report, "slower servo": report * ct.tf([10.0], [1.0, 10.0])}
+    pid = PID(kp=-0.4, kd=-0.01)
+    both = stability_summary(pid, plants, 0.01, 6)
+    # Two methods by two plants: both levels index the rows, and the controller column goes.
+    assert both.index.nlevels == 2
+    assert "controller" not in both.columns
+    one = stability_summary(pid, {"report": report}, 0.01, 6, methods=("tustin",))
+    # Nothing varies: the plant indexes the single row; |z| printed to 4 decimals.
+    assert list(one.index) == ["report"]
+    assert one.iloc[0, -1] == "1.0011"
