@@ -9,6 +9,7 @@ from __future__ import annotations
 import matplotlib as mpl
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.ticker import FormatStrFormatter, LogLocator
 
 __all__ = [
     "STYLE",
@@ -24,6 +25,8 @@ __all__ = [
     "plot_bode",
     "plot_root_locus",
     "plot_xy",
+    "plot_step_detail",
+    "plot_parameter_sweep",
 ]
 
 #: Colours, each with one meaning across the book. Grey is the recording and nothing else;
@@ -176,6 +179,8 @@ def plot_response_grid(
     ylabel: str = r"angle $\theta$ (°)",
     degrees: bool = True,
     height: float = 2.6,
+    spaced: bool = False,
+    recording_on_top: bool = False,
 ):
     r"""A grid of :func:`plot_series` panels; returns the figure.
 
@@ -186,12 +191,14 @@ def plot_response_grid(
         ``"xlim"`` (s), as for :func:`plot_series`.
     ncols : int, default 2
         Panels per row.
-    ylabel : str, default r"angle $\theta$ (°)"
-        Label of every vertical axis.
+    ylabel : str or list of str, default r"angle $\theta$ (°)"
+        Label of every vertical axis, or one per column.
     degrees : bool, default True
         Convert radians to degrees for display.
     height : float, default 2.6
         Height of one row of panels (inches).
+    spaced, recording_on_top : bool, default False
+        More room between rows (for titles); the first series (recording) over the others.
 
     Returns
     -------
@@ -200,17 +207,22 @@ def plot_response_grid(
     """
     nrows = int(np.ceil(len(panels) / ncols))
     fig, axes = figure(nrows, ncols, figsize=(7.0, height * nrows), squeeze=False)
-    for ax, panel in zip(axes.flat, panels, strict=False):
+    ylabels = [ylabel] * ncols if isinstance(ylabel, str) else list(ylabel)
+    for i, (ax, panel) in enumerate(zip(axes.flat, panels, strict=False)):
         plot_series(
             ax,
             panel["t"],
             panel["series"],
-            ylabel=ylabel,
+            ylabel=ylabels[i % ncols],
             degrees=degrees,
             xlim=panel.get("xlim"),
             legend=False,
         )
         ax.set_title(panel["title"])
+        if recording_on_top:
+            ax.lines[0].set_zorder(3)
+    if spaced:
+        fig.get_layout_engine().set(h_pad=0.12, hspace=0.06)
     for ax in list(axes.flat)[len(panels) :]:
         ax.set_visible(False)
     handles, labels = axes.flat[0].get_legend_handles_labels()
@@ -587,5 +599,93 @@ def plot_xy(
         ax.set_yscale("log")
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
+    ax.legend(**LEGEND_OUTSIDE)
+    return fig
+
+
+def plot_step_detail(
+    t, series: dict, command, *, marks: dict, xlim, ylabel: str, command_label: str = "command $u$"
+):
+    r"""A step up close: signals, the held command on top, and marked instants.
+
+    Parameters
+    ----------
+    t : array_like
+        Time (s).
+    series : dict
+        ``label -> values`` (rad), drawn by :func:`plot_series`.
+    command : array_like
+        The command at ``t`` (rad), drawn held between samples.
+    marks : dict
+        ``label -> time`` (s), drawn as black vertical lines: solid, dotted, dashed.
+    xlim : tuple of float
+        Time window ``(start, end)`` (s).
+    ylabel : str
+        Label of the vertical axis (mathtext, with its unit).
+    command_label : str, default "command $u$"
+        Legend entry of the command.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure, in degrees; the vertical range holds the whole command.
+    """
+    fig, ax = figure()
+    plot_series(ax, t, series, xlim=xlim, ylabel=ylabel, legend=False)
+    degrees = np.rad2deg(np.asarray(command, float))
+    # On top: before the step the command lies on the signals, at 0.
+    style = {"color": COLORS["other"], "ls": "-.", "lw": 1.4, "zorder": 3}
+    ax.step(t, degrees, where="post", label=command_label, **style)
+    for (label, time), ls in zip(marks.items(), ["-", ":", "--"], strict=False):
+        ax.axvline(time, color=COLORS["reference"], lw=0.8, ls=ls, label=label)
+    low, high = ax.get_ylim()
+    ax.set_ylim(min(low, 1.08 * degrees.min()), max(high, 1.08 * degrees.max()))
+    ax.legend(**LEGEND_OUTSIDE)
+    return fig
+
+
+def plot_parameter_sweep(
+    x, y, parameter, *, label: str, parameter_name: str, highlight=None, every=6, xticks=None, **kw
+):
+    r"""Points of a parameter sweep, every ``every``-th labelled with its parameter.
+
+    Parameters
+    ----------
+    x, y : array_like
+        Coordinates of the points (any unit); a point of non-finite ``x`` is not labelled.
+    parameter : array_like
+        The swept parameter at each point (any unit), written ``%.2g``.
+    label, parameter_name : str
+        Legend entry of the points; name of the parameter in the first label.
+    highlight : dict, optional
+        ``label -> (x, y)``, marked with a star in the report's colour.
+    every : int, default 6
+        Label every ``every``-th point.
+    xticks : tuple of array_like, optional
+        ``(major, minor)`` tick positions of the horizontal axis.
+    **kw
+        Passed on to :func:`plot_xy`; a ``logy`` axis is labelled at 1, 2, 5 × 10ⁿ.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure.
+    """
+    fig = plot_xy(x, {label: y}, markers=True, **kw)
+    ax = fig.axes[0]
+    for name, point in (highlight or {}).items():
+        ax.plot(*point, "*", ms=13, color=COLORS["report"], label=name)
+    x, y, parameter = (np.asarray(v, float) for v in (x, y, parameter))
+    shown = np.arange(0, len(x), every)
+    for i, k in enumerate(shown[np.isfinite(x[shown])]):
+        text = f"{parameter_name} = {parameter[k]:.2g}" if i == 0 else f"{parameter[k]:.2g}"
+        ax.annotate(text, (x[k], y[k]), textcoords="offset points", xytext=(4, -10), fontsize=7)
+    if xticks is not None:
+        ax.set_xticks(xticks[1], minor=True)
+        ax.set_xticks(xticks[0])
+    if kw.get("logy"):
+        ax.yaxis.set_major_locator(LogLocator(subs=(1.0, 2.0, 5.0)))
+        ax.yaxis.set_major_formatter(FormatStrFormatter("%g"))
+    ax.grid(True, which="major", lw=0.4, alpha=0.5)
     ax.legend(**LEGEND_OUTSIDE)
     return fig

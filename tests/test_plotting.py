@@ -514,3 +514,102 @@ def test_plot_root_locus_labels_repeated_roots_and_draws_the_inset():
     assert "asymptotes" in [line.get_label() for line in ax.lines]
     assert zoom.get_xlim() == (-2, 1)
     plt.close(fig)
+
+
+# ================================================================ plot_response_grid options
+def test_plot_response_grid_spaced_on_top_and_one_ylabel_per_column(no_warnings):
+    loose = plotting.plot_response_grid(_panels(4))  # the defaults
+    fig = plotting.plot_response_grid(
+        _panels(4), ylabel=["angle (°)", "residual (°)"], spaced=True, recording_on_top=True
+    )
+    draw(fig)
+    draw(loose)
+    assert [ax.get_ylabel() for ax in fig.axes] == ["angle (°)", "residual (°)"] * 2
+    # The recording (first series) is drawn over the models, in every panel.
+    for ax in fig.axes:
+        assert ax.lines[0].get_zorder() > max(line.get_zorder() for line in ax.lines[1:])
+    assert all(ax.lines[0].get_zorder() <= ax.lines[1].get_zorder() for ax in loose.axes)
+    # Spaced: the rows are further apart than by default.
+    gap = fig.axes[0].get_position().y0 - fig.axes[2].get_position().y1
+    default_gap = loose.axes[0].get_position().y0 - loose.axes[2].get_position().y1
+    assert gap > default_gap > 0
+
+
+# =========================================================================== plot_step_detail
+def test_plot_step_detail(no_warnings):
+    t = np.arange(0.0, 2.0, 0.01)
+    command = np.where(t >= 1.0, -np.pi / 6, 0.0)
+    recording = np.where(t >= 1.06, -0.4 * (1 - np.exp(-(t - 1.06) / 0.1)), 0.0)
+    fig = plotting.plot_step_detail(
+        t,
+        {"recording": recording, "fit": 0.98 * recording},
+        command,
+        marks={"step": 1.0, "end of dead time": 1.06},
+        xlim=(0.95, 1.25),
+        ylabel=r"arm angle $\phi$ (°)",
+    )
+    draw(fig)
+    ax = fig.axes[0]
+    lines = ax.get_lines()
+    # Two series, the command, two marks.
+    assert [line.get_label() for line in lines] == [
+        "recording",
+        "fit",
+        "command $u$",
+        "step",
+        "end of dead time",
+    ]
+    np.testing.assert_allclose(lines[2].get_ydata(), np.rad2deg(command))
+    assert lines[2].get_drawstyle() == "steps-post"
+    assert lines[2].get_zorder() > lines[0].get_zorder()
+    np.testing.assert_allclose(lines[3].get_xdata(), [1.0, 1.0])
+    assert [line.get_linestyle() for line in lines[3:]] == ["-", ":"]
+    # The whole command (-30°) is inside the vertical range, though the recording stops at -23°.
+    assert ax.get_ylim()[0] <= -30.0 * 1.08 + 1e-9
+    assert ax.get_xlim() == pytest.approx((0.95, 1.25))
+    assert ax.get_ylabel() == r"arm angle $\phi$ (°)"
+    assert legend_labels(ax.get_legend()) == [line.get_label() for line in lines]
+    assert_legend_outside(fig, ax)
+    # Grey is the recording's only; the marks are black.
+    grey = [
+        line.get_label() for line in lines if len(set(mpl.colors.to_rgb(line.get_color()))) == 1
+    ]
+    assert grey == ["recording", "step", "end of dead time"]
+    assert all(mpl.colors.to_rgb(line.get_color()) == (0, 0, 0) for line in lines[3:])
+
+
+# =========================================================================== plot_parameter_sweep
+def test_plot_parameter_sweep(no_warnings):
+    gains = np.geomspace(0.1, 2.0, 13)
+    bandwidth = np.where(gains < 0.12, np.nan, 10 * gains)  # the first point has none
+    peak = gains**2
+    fig = plotting.plot_parameter_sweep(
+        bandwidth,
+        peak,
+        gains,
+        label="stable gains",
+        parameter_name="$|k_p|$",
+        highlight={"design": (4.0, 0.16)},
+        every=4,
+        xticks=(np.arange(0, 25, 5), np.arange(0, 25, 2.5)),
+        xlabel="bandwidth (rad/s)",
+        ylabel="peak",
+        logy=True,
+        hlines={"saturation": 2.0},
+    )
+    draw(fig)
+    ax = fig.axes[0]
+    # Points 0, 4, 8, 12 are labelled, except point 0, which has no bandwidth.
+    texts = [text.get_text() for text in ax.texts]
+    assert texts == [f"$|k_p|$ = {gains[4]:.2g}", f"{gains[8]:.2g}", f"{gains[12]:.2g}"]
+    assert [text.xy for text in ax.texts] == [(bandwidth[k], peak[k]) for k in (4, 8, 12)]
+    star = [line for line in ax.get_lines() if line.get_label() == "design"][0]
+    assert star.get_marker() == "*"
+    np.testing.assert_allclose(ax.get_xticks(), np.arange(0, 25, 5))
+    # Minor ticks where no major one is (matplotlib drops the overlapping ones).
+    np.testing.assert_allclose(ax.get_xticks(minor=True), np.arange(2.5, 25, 5))
+    assert ax.get_yscale() == "log"
+    assert ax.yaxis.get_major_formatter()(0.5) == "0.5"  # plain numbers, not 5 × 10⁻¹
+    assert legend_labels(ax.get_legend()) == ["stable gains", "saturation", "design"]
+    assert_legend_outside(fig, ax)
+    assert_no_grey_but_the_recording(fig)

@@ -43,8 +43,15 @@ def check(key, index=0):
 
 # --------------------------------------------------------------------------- registry
 def test_keys_are_unique_and_entries_well_formed():
-    # No key defined twice (the dict would hide it).
-    assert len(VALUES) == len(published.lab_report._ENTRIES)
+    # No key defined twice, within a document or across them (the merged dict would hide it).
+    import importlib
+    import pkgutil
+
+    entries = []
+    for info in pkgutil.iter_modules(published.__path__):
+        module = importlib.import_module(f"pendulab.published.{info.name}")
+        entries += list(getattr(module, "_ENTRIES", []))
+    assert len(VALUES) == len(entries) == len({e.key for e in entries})
     for key, entry in VALUES.items():
         assert entry.key == key
         assert entry.document in (LAB_REPORT, THESIS)
