@@ -613,3 +613,27 @@ def test_plot_parameter_sweep(no_warnings):
     assert legend_labels(ax.get_legend()) == ["stable gains", "saturation", "design"]
     assert_legend_outside(fig, ax)
     assert_no_grey_but_the_recording(fig)
+
+
+def test_plot_xy_shades_spans_behind_the_curves_and_takes_colours_by_meaning(no_warnings):
+    fig = plotting.plot_xy(
+        [0.0, 1.0, 2.0],
+        {"ours": [1.0, 1.1, 0.9], "ours too": [0.9, 1.0, 1.0]},
+        xlabel="dead time (s)",
+        ylabel="$|z|$",
+        colors=["model", "other"],
+        spans={"unstable": [[0.2, 0.4], [1.2, 1.4]]},
+        ylim=(0.8, 1.2),
+    )
+    draw(fig)
+    ax = fig.axes[0]
+    assert [line.get_color() for line in ax.lines] == [
+        plotting.COLORS["model"],
+        plotting.COLORS["other"],
+    ]
+    # Two shaded intervals, one legend entry, drawn below the curves.
+    assert len(ax.patches) == 2
+    assert legend_labels(ax.get_legend()) == ["unstable", "ours", "ours too"]
+    assert all(patch.get_zorder() < ax.lines[0].get_zorder() for patch in ax.patches)
+    assert ax.get_ylim() == (0.8, 1.2)
+    assert_no_grey_but_the_recording(fig)

@@ -1,0 +1,35 @@
+"""One figure style for the whole book, and the plots the chapters share.
+
+Plot functions take numbers (arrays, models) and return the matplotlib
+``Figure`` so that a notebook cell can assign it and show it once.
+
+* :mod:`~pendulab.plotting.style`: the style, the colours and :func:`figure`;
+* :mod:`~pendulab.plotting.time_responses`: signals against time;
+* :mod:`~pendulab.plotting.sweeps`: curves against a parameter;
+* :mod:`~pendulab.plotting.frequency`: Bode diagrams;
+* :mod:`~pendulab.plotting.root_locus`: root loci.
+"""
+
+from .frequency import plot_bode
+from .root_locus import plot_root_locus
+from .style import COLORS, CURVE_COLORS, LEGEND_OUTSIDE, STYLE, figure, use_style
+from .sweeps import plot_local_damping, plot_noise_sensitivity, plot_parameter_sweep, plot_xy
+from .time_responses import plot_response_grid, plot_series, plot_step_detail
+
+__all__ = [
+    "STYLE",
+    "COLORS",
+    "CURVE_COLORS",
+    "LEGEND_OUTSIDE",
+    "use_style",
+    "figure",
+    "plot_series",
+    "plot_response_grid",
+    "plot_step_detail",
+    "plot_noise_sensitivity",
+    "plot_local_damping",
+    "plot_xy",
+    "plot_parameter_sweep",
+    "plot_bode",
+    "plot_root_locus",
+]

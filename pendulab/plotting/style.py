@@ -1,0 +1,89 @@
+"""The book's one figure style: colours with one meaning each, legends off the data."""
+
+from __future__ import annotations
+
+import matplotlib as mpl
+import matplotlib.pyplot as plt
+
+__all__ = [
+    "STYLE",
+    "COLORS",
+    "CURVE_COLORS",
+    "LEGEND_OUTSIDE",
+    "use_style",
+    "figure",
+]
+
+#: Colours, each with one meaning across the book. Grey is the recording and nothing else;
+#: black is for reference lines (axes, 0 dB, marked frequencies); blue is our model, red the
+#: report's, orange the synthetic truth, green and purple further curves.
+COLORS = {
+    "measured": "0.45",
+    "model": "#1f6fb4",
+    "report": "#d1495b",
+    "extra": "#2a9d8f",
+    "truth": "#e9a13b",
+    "other": "#7b4ea3",
+    "reference": "black",
+}
+
+#: Colours of curves that are not the recording, in the order they are used.
+CURVE_COLORS = [
+    COLORS["model"],
+    COLORS["report"],
+    COLORS["extra"],
+    COLORS["truth"],
+    COLORS["other"],
+]
+
+#: Where every legend goes: outside the axes, to the right of the data.
+LEGEND_OUTSIDE = {"loc": "upper left", "bbox_to_anchor": (1.02, 1.0), "borderaxespad": 0.0}
+
+STYLE = {
+    "figure.figsize": (7.0, 3.6),
+    # Sharp on high-resolution screens: a 7-inch figure is 1050 px wide, shown at the width of
+    # the page's text column (about 800 px at 1400 px), so about 1.3 pixels per screen pixel.
+    "figure.dpi": 150,
+    "savefig.dpi": 200,
+    "axes.grid": True,
+    "grid.alpha": 0.3,
+    "axes.spines.top": False,
+    "axes.spines.right": False,
+    "axes.titlesize": 11,
+    "axes.labelsize": 10,
+    "legend.fontsize": 9,
+    "legend.frameon": False,
+    "legend.loc": "upper left",
+    "mathtext.fontset": "dejavusans",
+    "lines.linewidth": 1.4,
+    "font.family": "DejaVu Sans",
+    "svg.hashsalt": "pendulab",
+}
+
+
+def use_style() -> None:
+    """Apply the book's matplotlib style (idempotent)."""
+    mpl.rcParams.update(STYLE)
+
+
+def figure(nrows: int = 1, ncols: int = 1, **kwargs):
+    """``plt.subplots`` in the book style; returns ``(fig, axes)``.
+
+    Parameters
+    ----------
+    nrows, ncols : int, default 1
+        Shape of the grid of axes.
+    **kwargs
+        Passed on to :func:`matplotlib.pyplot.subplots`; ``layout`` defaults
+        to ``"constrained"``.
+
+    Returns
+    -------
+    fig : matplotlib.figure.Figure
+        The new figure.
+    axes : matplotlib.axes.Axes or numpy.ndarray of Axes
+        Its axes, as :func:`matplotlib.pyplot.subplots` returns them.
+    """
+    use_style()
+    kwargs.setdefault("layout", "constrained")
+    return plt.subplots(nrows, ncols, **kwargs)
