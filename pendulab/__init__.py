@@ -1,17 +1,18 @@
 """pendulab: re-deriving and re-computing a servo-pendulum lab report and a cart-pole thesis.
 
-The package is layered; imports point down only (``tests/test_layering.py``
+The package is layered; imports point down only (``tests/test_package_layering.py``
 checks it):
 
 1. generic building blocks: :mod:`~pendulab.data` (recordings),
    :mod:`~pendulab.signals`, :mod:`~pendulab.second_order`,
    :mod:`~pendulab.metrics`, :mod:`~pendulab.delay`,
    :mod:`~pendulab.controllers`, :mod:`~pendulab.sensors`,
-   :mod:`~pendulab.plotting`, :mod:`~pendulab.published`;
+   :mod:`~pendulab.plotting`, :mod:`~pendulab.display`, :mod:`~pendulab.published`;
 2. generic methods: :mod:`pendulab.identification`,
-   :mod:`pendulab.simulation` (and, later, ``pendulab.fractional``);
+   :mod:`pendulab.simulation`, :mod:`pendulab.design` (root-locus PID design)
+   (and, later, ``pendulab.fractional``);
 3. one subpackage per physical system: :mod:`pendulab.servo_pendulum`
-   (the lab report), and later ``pendulab.cartpole`` (the thesis);
+   (the lab report) and :mod:`pendulab.cartpole` (the thesis);
 4. :mod:`pendulab.cli` on top.
 """
 

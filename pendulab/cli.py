@@ -22,6 +22,12 @@ Commands
     its columns name.
 ``synthesize FOLDER``
     Regenerate the reference recordings from the truth model.
+``cartpole --kp KP --ki KI --kd KD [--filter N] [--gravity G] [--nonlinear] [--json]``
+    The thesis' disturbance-rejection run: the cart-pole's angle loop under a
+    PID on ``-theta``, hit by 1000 N for 1 ms at ``t = 0``
+    (:func:`~pendulab.cartpole.angle_loop.angle_loop_summary`); also
+    ``--t-final T`` (s, default 5) and ``--time-step DT`` (s, default 0.001).
+    An unstable controller is a result (``stable: false``, exit 0), not an error.
 
 ``--json`` prints one JSON object (the result's ``to_dict()``); ``--version``
 prints the package version.
@@ -274,11 +280,107 @@ def _synthesize(args) -> int:
     return 0
 
 
+def _number(args, name: str) -> float | None:
+    """The number given to ``--name``, or ``None`` if the option was left out."""
+    text = getattr(args, name.replace("-", "_"))
+    if text is None:
+        return None
+    try:
+        value = float(text)
+    except ValueError:
+        raise BadInputError(f"cartpole --{name}: {text!r} is not a number") from None
+    if not math.isfinite(value):
+        raise BadInputError(f"cartpole --{name}: must be a finite number, got {text!r}")
+    return value
+
+
+def _cartpole_controller(values: dict):
+    """The angle controller the options ask for (the place a fractional-order PID joins)."""
+    from .cartpole.angle_loop import angle_pid
+
+    return angle_pid(values["kp"], values["ki"], values["kd"], values["filter"])
+
+
+def _format_value(value, unit: str, digits: int = 4) -> str:
+    if value is None:
+        return "n/a"
+    text = f"{value:.{digits}e}" if abs(value) >= 1e6 else f"{value:.{digits}f}"
+    return f"{text} {unit}".rstrip()
+
+
+def _cartpole(args) -> int:
+    from .cartpole.angle_loop import angle_loop_summary, run_parameters
+
+    values = {name: _number(args, name) for name in ("kp", "ki", "kd", "filter", "gravity")}
+    values.update({name: _number(args, name) for name in ("t-final", "time-step")})
+    try:
+        controller = _cartpole_controller(values)
+        run_parameters(values["gravity"], values["t-final"], values["time-step"])
+    except ValueError as error:
+        message = str(error)
+        for name, flag in (("t_final", "--t-final"), ("time_step", "--time-step")):
+            message = message.replace(name, flag)
+        raise BadInputError(f"cartpole: {message}") from None
+    summary = angle_loop_summary(
+        controller,
+        gravity=values["gravity"],
+        nonlinear=args.nonlinear,
+        t_final=values["t-final"],
+        time_step=values["time-step"],
+    )
+    summary["gains"] = {"kp": values["kp"], "ki": values["ki"], "kd": values["kd"]}
+    summary["filter"] = values["filter"]
+    if args.json:
+        _print_json(summary)
+        return 0
+    derivative = (
+        "ideal derivative"
+        if values["filter"] is None
+        else f"filter N = {values['filter']:g} rad/s"
+    )
+    print(
+        f"cart-pole angle loop: {summary['controller']} kp = {values['kp']:g} N/rad, "
+        f"ki = {values['ki']:g} N/(rad s), kd = {values['kd']:g} N s/rad, {derivative}"
+    )
+    model = "nonlinear plant" if args.nonlinear else "linear model"
+    print(
+        f"  {model}, g = {summary['gravity']:g} m/s^2; 1000 N for 1 ms at t = 0 (1 N s); "
+        f"{values['t-final']:g} s"
+    )
+    poles = ", ".join(_format_pole(complex(re, im)) for re, im in summary["closed_loop_poles"])
+    print(f"  closed-loop poles  {poles} rad/s: {'stable' if summary['stable'] else 'UNSTABLE'}")
+    print(
+        f"  peak angle         {_format_value(summary['peak'], 'rad')} at "
+        f"{_format_value(summary['t_peak'], 's', 3)}"
+    )
+    print(f"  undershoot         {_format_value(summary['undershoot'], 'rad')}")
+    settling = summary["settling_time"]
+    if settling is not None:
+        settling_text = f"{settling:.3f} s (2 % of the largest |theta|)"
+    elif not summary["stable"]:
+        settling_text = "none: the loop is unstable"
+    else:
+        settling_text = f"not settled within {summary['t_final']:g} s"
+    print(f"  settling time      {settling_text}")
+    print(f"  peak force         {_format_value(summary['peak_force'], 'N', 2)}")
+    print(
+        f"  cart velocity      {_format_value(summary['cart_velocity'], 'm/s')} at the end "
+        f"(largest |x| {_format_value(summary['cart_excursion'], 'm', 3)})"
+    )
+    if summary["diverged"]:
+        print(
+            f"  the response overflowed: the numbers are those up to t = "
+            f"{summary['t_final']:.3f} s"
+        )
+    return 0
+
+
 # --------------------------------------------------------------------------- parser
 DESCRIPTION = (
     "Re-compute the servo-pendulum identification from CSV recordings: the pendulum, "
     "the servo, the full plant's gain K, or the whole rig; validate recordings; "
-    "regenerate the reference data. Exit codes: 0 success, 2 bad input, "
+    "regenerate the reference data; simulate the thesis' cart-pole under a PID. "
+    "Exit codes: 0 success, 2 bad input, "
     "1 internal error (a bug)."
 )
 
@@ -402,7 +504,51 @@ def build_parser() -> argparse.ArgumentParser:
         "folder", metavar="FOLDER", help="folder to write into (created if missing)"
     )
     synth.set_defaults(handler=_synthesize)
+    _add_cartpole(commands, json_help)
     return parser
+
+
+def _add_cartpole(commands, json_help: str) -> None:
+    cartpole = commands.add_parser(
+        "cartpole",
+        help="the cart-pole's angle loop under a PID, hit by a 1 N s pulse",
+        description="The thesis' disturbance-rejection set-up: the cart-pole (thesis "
+        "parameters) regulated to theta = 0 by a PID acting on -theta, with 1000 N for 1 ms "
+        "added to the control force at t = 0. Prints the closed-loop poles, the peak angle, "
+        "the settling time, the peak force and the cart's final velocity. An unstable "
+        "controller still exits 0, with stable: false.",
+    )
+    numbers = (
+        ("--kp", "KP", True, None, "proportional gain (N/rad)"),
+        ("--ki", "KI", True, None, "integral gain (N/(rad s))"),
+        ("--kd", "KD", True, None, "derivative gain (N s/rad)"),
+        (
+            "--filter",
+            "N",
+            False,
+            None,
+            "derivative filter kd N s/(s + N), N > 0 in rad/s (default: an ideal derivative)",
+        ),
+        ("--gravity", "G", False, "9.81", "gravitational acceleration (m/s^2, default 9.81)"),
+        ("--t-final", "T", False, "5", "simulated time (s, default 5)"),
+        (
+            "--time-step",
+            "DT",
+            False,
+            "0.001",
+            "spacing of the samples (s, at most the 1 ms pulse; default 0.001)",
+        ),
+    )
+    for flag, metavar, required, default, text in numbers:
+        # Read as text and checked by the command, so that a bad number is one error line.
+        cartpole.add_argument(flag, metavar=metavar, required=required, default=default, help=text)
+    cartpole.add_argument(
+        "--nonlinear",
+        action="store_true",
+        help="simulate the nonlinear plant (the poles are then its linearization's)",
+    )
+    cartpole.add_argument("--json", action="store_true", help=json_help)
+    cartpole.set_defaults(handler=_cartpole)
 
 
 def _input_files(args) -> list:

@@ -34,6 +34,7 @@ LAYERS = {
     "identification": 1,
     "simulation": 1,
     "fractional": 1,
+    "design": 1,
     # one subpackage per physical system
     "servo_pendulum": 2,
     "cartpole": 2,

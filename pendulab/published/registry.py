@@ -2,16 +2,24 @@
 
 from __future__ import annotations
 
-from . import lab_report
+from . import lab_report, thesis_model, thesis_pid
 from .values import PublishedClaim, PublishedValue
 
 __all__ = ["VALUES", "CLAIMS", "get", "value"]
 
 #: Every published value, by key (the thesis' values join when its chapters land).
-VALUES: dict[str, PublishedValue] = {**lab_report.VALUES}
+VALUES: dict[str, PublishedValue] = {
+    **lab_report.VALUES,
+    **thesis_model.VALUES,
+    **thesis_pid.VALUES,
+}
 
 #: Every published claim, by key.
-CLAIMS: dict[str, PublishedClaim] = {**lab_report.CLAIMS}
+CLAIMS: dict[str, PublishedClaim] = {
+    **lab_report.CLAIMS,
+    **thesis_model.CLAIMS,
+    **thesis_pid.CLAIMS,
+}
 
 
 def get(key: str) -> PublishedValue:

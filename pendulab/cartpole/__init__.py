@@ -1,0 +1,163 @@
+"""The cart-pole of the thesis (§2–3): model, derivation and the pendulum physics before it.
+
+* :mod:`~pendulab.cartpole.model`: the nonlinear ``nlsys``, its upright
+  linearization (eq. 2.8.8) and the transfer functions ``P_pend`` and ``P_cart``;
+* :mod:`~pendulab.cartpole.derivation`: Newton–Euler and Lagrange on sympy, and
+  the symbolic linearization and transfer functions;
+* :mod:`~pendulab.cartpole.pendulum_physics`: the harmonic oscillator, the simple
+  and damped pendulum, phase portraits, the Maclaurin error of ``sin(theta)``,
+  and nonlinear-vs-linear cart-pole simulation;
+* :mod:`~pendulab.cartpole.feedback_law`: any linear controller (PID, LQR,
+  later FOPID) as a law from the plant's state to the force, and the closed loop;
+* :mod:`~pendulab.cartpole.angle_loop`: the thesis' disturbance-rejection run
+  (1 N·s pulse on the angle loop) and its metrics;
+* :mod:`~pendulab.cartpole.windup`: the held pendulum under a saturated PID,
+  with and without clamping, and the derivative filter against noise;
+* :mod:`~pendulab.cartpole.lqr_baseline`: a full-state LQR, and the largest
+  initial angle each controller survives on the nonlinear plant.
+"""
+
+from .angle_loop import (
+    PULSE_FORCE,
+    PULSE_WIDTH,
+    DisturbanceRejection,
+    angle_loop_summary,
+    angle_pid,
+    disturbance_rejection,
+    run_parameters,
+    simulate_pulse,
+)
+from .derivation import (
+    EquationsOfMotion,
+    equations_difference,
+    lagrange_equations,
+    linearized_state_space_symbolic,
+    newton_euler_equations,
+    numeric_state_space,
+    numeric_transfer_functions,
+    q_expression,
+    substitute_parameters,
+    transfer_functions_symbolic,
+)
+from .feedback_law import (
+    FeedbackLaw,
+    TransferFunctionController,
+    angle_feedback,
+    as_feedback_law,
+    closed_loop_poles,
+    closed_loop_system,
+    controller_transfer_function,
+    state_feedback,
+)
+from .lqr_baseline import (
+    FALL_ANGLE,
+    LQR_INPUT_WEIGHT,
+    LQR_STATE_WEIGHTS,
+    compare_controllers,
+    largest_initial_angle,
+    lqr_law,
+    survives,
+)
+from .model import (
+    STATE_NAMES,
+    THESIS_PARAMETERS,
+    CartPoleParameters,
+    cart_tf,
+    cartpole_system,
+    linear_state_space,
+    pendulum_tf,
+)
+from .pendulum_physics import (
+    REGIMES,
+    LinearizationBreakdown,
+    PhasePortrait,
+    critical_damping,
+    damping_regime,
+    linear_pendulum,
+    linearization_breakdown,
+    linearization_error_angle,
+    maclaurin_relative_error,
+    maclaurin_remainder_bound,
+    maclaurin_sin,
+    oscillator_response,
+    pendulum_energy,
+    pendulum_period,
+    phase_portrait,
+    rod_natural_frequency,
+    simulate_cartpole,
+    simulate_pendulum,
+)
+from .windup import (
+    NoiseResponse,
+    WindupResponse,
+    held_pendulum_release,
+    measurement_noise_force,
+)
+
+__all__ = [
+    # model
+    "STATE_NAMES",
+    "THESIS_PARAMETERS",
+    "CartPoleParameters",
+    "cart_tf",
+    "cartpole_system",
+    "linear_state_space",
+    "pendulum_tf",
+    # derivation
+    "EquationsOfMotion",
+    "equations_difference",
+    "lagrange_equations",
+    "linearized_state_space_symbolic",
+    "newton_euler_equations",
+    "numeric_state_space",
+    "numeric_transfer_functions",
+    "q_expression",
+    "substitute_parameters",
+    "transfer_functions_symbolic",
+    # pendulum physics
+    "REGIMES",
+    "LinearizationBreakdown",
+    "PhasePortrait",
+    "critical_damping",
+    "damping_regime",
+    "linear_pendulum",
+    "linearization_breakdown",
+    "linearization_error_angle",
+    "maclaurin_relative_error",
+    "maclaurin_remainder_bound",
+    "maclaurin_sin",
+    "oscillator_response",
+    "pendulum_energy",
+    "pendulum_period",
+    "phase_portrait",
+    "rod_natural_frequency",
+    "simulate_cartpole",
+    "simulate_pendulum",
+    "PULSE_FORCE",
+    "PULSE_WIDTH",
+    "DisturbanceRejection",
+    "angle_loop_summary",
+    "angle_pid",
+    "disturbance_rejection",
+    "run_parameters",
+    "simulate_pulse",
+    "FeedbackLaw",
+    "TransferFunctionController",
+    "angle_feedback",
+    "as_feedback_law",
+    "closed_loop_poles",
+    "closed_loop_system",
+    "controller_transfer_function",
+    "state_feedback",
+    "FALL_ANGLE",
+    "LQR_INPUT_WEIGHT",
+    "LQR_STATE_WEIGHTS",
+    "compare_controllers",
+    "largest_initial_angle",
+    "lqr_law",
+    "survives",
+    "WindupResponse",
+    "held_pendulum_release",
+    "NoiseResponse",
+    "measurement_noise_force",
+]
