@@ -12,6 +12,10 @@ parts:
     chapters:
       - file: book/04_limits
       - file: book/05_control
+  - caption: "Thesis: the cart-pole"
+    numbered: true
+    chapters:
+      - file: book/06_cartpole_model
   - caption: "Back matter"
     chapters:
       - file: book/data

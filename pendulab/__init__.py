@@ -7,7 +7,8 @@ checks it):
    :mod:`~pendulab.signals`, :mod:`~pendulab.second_order`,
    :mod:`~pendulab.metrics`, :mod:`~pendulab.delay`,
    :mod:`~pendulab.controllers`, :mod:`~pendulab.sensors`,
-   :mod:`~pendulab.plotting`, :mod:`~pendulab.display`, :mod:`~pendulab.published`;
+   :mod:`~pendulab.plotting`, :mod:`~pendulab.notation`, :mod:`~pendulab.display`,
+   :mod:`~pendulab.published`;
 2. generic methods: :mod:`pendulab.identification`,
    :mod:`pendulab.simulation`, :mod:`pendulab.design` (root-locus PID design)
    (and, later, ``pendulab.fractional``);

@@ -29,6 +29,7 @@ LAYERS = {
     "sensors": 0,
     "plotting": 0,
     "display": 0,
+    "notation": 0,
     "published": 0,
     # generic methods
     "identification": 1,

@@ -18,6 +18,7 @@ from pendulab.published import (
     LAB_REPORT,
     THESIS,
     VALUES,
+    PublishedValue,
     Row,
     claims_table,
     comparison_table,
@@ -490,3 +491,30 @@ def test_value_is_the_number_of_the_entry():
     assert published.value("control.kp") == published.get("control.kp").value == -0.4
     with pytest.raises(KeyError, match="no published value 'nope'"):
         published.value("nope")
+
+
+def test_e_notation_counts_its_exponent_and_prints_in_powers_of_ten():
+    # MATLAB prints 2.3e-06: one decimal of the mantissa, seven of the number.
+    from pendulab.published.tables import _published, _reproduced
+
+    entry = PublishedValue("x", 2.3e-06, "", THESIS, "§2.8", "coefficient", printed="2.3e-06")
+    assert entry.decimals == 7
+    assert _published(entry) == "2.3×10⁻⁶"
+    # Ours gets one more digit of the mantissa, in the same notation.
+    assert _reproduced(2.29997e-06, entry) == "2.30×10⁻⁶"
+
+
+def test_consistency_table_of_the_thesis():
+    table = published.consistency_table(document=THESIS)
+    assert len(table.frame) == len(published.thesis_model.consistency_checks()) + len(
+        published.thesis_pid.consistency_checks()
+    )
+    with pytest.raises(ValueError, match="unknown document"):
+        published.consistency_table(document="novel")
+
+
+def test_a_printed_negative_number_gets_a_unicode_minus():
+    from pendulab.published.tables import _published
+
+    entry = PublishedValue("x", -1.026e-4, "", THESIS, "§2.8", "coefficient", printed="-0.0001026")
+    assert _published(entry) == "−0.0001026"

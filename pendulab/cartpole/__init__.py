@@ -14,7 +14,11 @@
 * :mod:`~pendulab.cartpole.windup`: the held pendulum under a saturated PID,
   with and without clamping, and the derivative filter against noise;
 * :mod:`~pendulab.cartpole.lqr_baseline`: a full-state LQR, and the largest
-  initial angle each controller survives on the nonlinear plant.
+  initial angle each controller survives on the nonlinear plant;
+* :mod:`~pendulab.cartpole.pendulum_solutions`: the linear pendulum solved by
+  sympy, and the thesis' printed solution for comparison;
+* :mod:`~pendulab.cartpole.equilibria`: the equations about the upright and the
+  hanging equilibrium, and the thesis' printed linear model (eq. 2.7.24).
 """
 
 from .angle_loop import (
@@ -39,6 +43,7 @@ from .derivation import (
     substitute_parameters,
     transfer_functions_symbolic,
 )
+from .equilibria import EQUILIBRIA, equations_about, printed_linear_model
 from .feedback_law import (
     FeedbackLaw,
     TransferFunctionController,
@@ -86,6 +91,12 @@ from .pendulum_physics import (
     rod_natural_frequency,
     simulate_cartpole,
     simulate_pendulum,
+)
+from .pendulum_solutions import (
+    damped_frequency_symbolic,
+    pendulum_solution,
+    thesis_damped_frequency,
+    thesis_underdamped_solution,
 )
 from .windup import (
     NoiseResponse,
@@ -160,4 +171,11 @@ __all__ = [
     "held_pendulum_release",
     "NoiseResponse",
     "measurement_noise_force",
+    "EQUILIBRIA",
+    "equations_about",
+    "printed_linear_model",
+    "damped_frequency_symbolic",
+    "pendulum_solution",
+    "thesis_damped_frequency",
+    "thesis_underdamped_solution",
 ]

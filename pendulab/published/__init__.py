@@ -11,6 +11,7 @@ published numbers, which is how the documents' internal errors are found.
 * :mod:`~pendulab.published.tables`: the book's published-vs-reproduced tables.
 """
 
+from . import thesis_model, thesis_pid
 from .lab_report import consistency_checks
 from .lab_report import state_space as lab_report_state_space
 from .lab_report import transfer_function as lab_report_transfer_function
@@ -52,14 +53,22 @@ __all__ = [
 
 
 def consistency_table(
-    section: str | None = None, *, label: str | None = None, caption: str = ""
+    section: str | None = None,
+    *,
+    document: str = LAB_REPORT,
+    label: str | None = None,
+    caption: str = "",
 ) -> PublishedTable:
-    """The lab report checked against itself (:func:`consistency_checks` as a table).
+    """A document checked against itself: its consistency checks as a table.
 
     Parameters
     ----------
     section : str, optional
         Keep only checks of values from sections starting with this, e.g. ``"§2.3"``.
+    document : str, default LAB_REPORT
+        :data:`LAB_REPORT` (:func:`consistency_checks`) or :data:`THESIS` (the
+        checks of :mod:`~pendulab.published.thesis_model` and
+        :mod:`~pendulab.published.thesis_pid`).
     label : str, optional
         MyST target name.
     caption : str
@@ -69,4 +78,10 @@ def consistency_table(
     -------
     PublishedTable
     """
-    return _consistency_table(consistency_checks(section), label=label, caption=caption)
+    if document == LAB_REPORT:
+        checks = consistency_checks(section)
+    elif document == THESIS:
+        checks = thesis_model.consistency_checks(section) + thesis_pid.consistency_checks(section)
+    else:
+        raise ValueError(f"unknown document {document!r}; expected {LAB_REPORT!r} or {THESIS!r}")
+    return _consistency_table(checks, label=label, caption=caption)

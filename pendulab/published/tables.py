@@ -15,6 +15,8 @@ from dataclasses import dataclass, field
 
 import pandas as pd
 
+from ..notation import number as _number
+from ..notation import scientific
 from .registry import CLAIMS, get
 from .values import STATUSES, relative_difference
 
@@ -109,14 +111,6 @@ def pretty(text: str) -> str:
     )
 
 
-def _number(value: float, decimals: int) -> str:
-    """Fixed-point with a Unicode minus and no negative zero."""
-    text = f"{float(value):.{max(decimals, 0)}f}"
-    if set(text.lstrip("-")) <= set("0."):
-        text = text.lstrip("-")
-    return text.replace("-", "−")
-
-
 def format_value(value: float | complex, decimals: int) -> str:
     """A real or complex number as the book prints it, e.g. ``0.9951 + 0.0785j``.
 
@@ -147,6 +141,22 @@ def _is_number(text: str) -> bool:
     return True
 
 
+def _is_power_of_ten(text: str | None) -> bool:
+    """True for a printed number in e-notation, such as MATLAB's ``2.3e-06``."""
+    return bool(text) and _is_number(text) and "e" in text.lower()
+
+
+def _published(entry) -> str:
+    """The published number as printed; e-notation in powers of ten (``2.3×10⁻⁶``)."""
+    if _is_power_of_ten(entry.printed):
+        mantissa = entry.printed.lower().split("e")[0]
+        digits = len(mantissa.split(".")[1]) if "." in mantissa else 0
+        return scientific(float(entry.printed), digits)
+    if entry.printed and _is_number(entry.printed):
+        return entry.printed.replace("-", "−")  # as printed, with a Unicode minus
+    return entry.printed or format_value(entry.value, entry.decimals)
+
+
 def _trim(text: str, keep: int) -> str:
     """Drop trailing zeros of the fraction, keeping at least ``keep`` decimals."""
     whole, _, fraction = text.partition(".")
@@ -167,6 +177,10 @@ def _reproduced(value: float | complex, entry) -> str:
         band = abs(complex(entry.value)) * entry.tolerance
         decimals = max(2, math.ceil(-math.log10(band))) if band > 0 else 2
         return format_value(value, decimals)
+    if _is_power_of_ten(entry.printed) and complex(value).imag == 0:
+        mantissa = entry.printed.lower().split("e")[0]
+        digits = len(mantissa.split(".")[1]) if "." in mantissa else 0
+        return scientific(complex(value).real, digits + 1)
     decimals = entry.decimals
     value = complex(value)
     parts = [value.real] if value.imag == 0 else [value.real, abs(value.imag)]
@@ -347,14 +361,13 @@ def comparison_table(rows, *, label: str | None = None, caption: str = "") -> Pu
             note = "unexplained: no reason given"
         if status == "by construction" and not note:
             note = "the synthetic truth was calibrated to this number (data/README.md)"
-        decimals = entry.decimals
         quantity = f"{entry.description} {entry.symbol}".strip()
         if row.method:
             quantity += f" ({pretty(row.method)})"
         record = {
             "quantity": quantity,
             "§": entry.section,
-            "published": entry.printed or format_value(entry.value, decimals),
+            "published": _published(entry),
             "ours": _reproduced(row.ours, entry),
             "unit": _unit(entry.unit),
             "tolerance": f"±{100 * entry.tolerance:g} %",
@@ -395,7 +408,7 @@ def consistency_table(checks, *, label: str | None = None, caption: str = "") ->
             {
                 "quantity": f"{entry.description} {entry.symbol}".strip(),
                 "§": entry.section,
-                "published": entry.printed or format_value(entry.value, entry.decimals),
+                "published": _published(entry),
                 "recomputed": _reproduced(check.recomputed, entry),
                 "how": pretty(check.how),
                 "status": f"{status} {notes.mark(pretty(check.finding))}".strip(),

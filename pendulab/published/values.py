@@ -76,15 +76,18 @@ class PublishedValue:
     def decimals(self) -> int:
         """Decimal places the document prints: of :attr:`printed`, else of the value's repr.
 
-        A symbolic :attr:`printed` (``"π/3"``) counts as four decimals.
+        A symbolic :attr:`printed` (``"π/3"``) counts as four decimals; powers of
+        ten count (``"2.3e-06"`` has seven).
         """
         if self.printed:
-            text = self.printed.replace(",", ".")
+            text = self.printed.replace(",", ".").lower()
             try:
                 float(text)
             except ValueError:
                 return 4
-            return len(text.split(".")[1]) if "." in text else 0
+            mantissa, _, exponent = text.partition("e")
+            digits = len(mantissa.split(".")[1]) if "." in mantissa else 0
+            return max(0, digits - int(exponent or 0))
         value = self.value
         parts = [value.real, value.imag] if isinstance(value, complex) else [value]
         places = []
