@@ -446,10 +446,13 @@ class DiscretePID:
             )
             if used
         ]
+        gains = [f"kp = {pid.kp:g}"]
+        gains += [f"ki = {pid.ki:g} 1/s"] if pid.ki else []
+        gains += [f"kd = {pid.kd:g} s"] if pid.kd else []
+        gains += [f"Tf = {pid.derivative_filter:g} s"] if pid.kd and pid.derivative_filter else []
         lines = [
             f"/* {pid.name} controller, Ts = {Ts:g} s, {self.method}:",
-            f"   kp = {pid.kp:g}, ki = {pid.ki:g} 1/s, kd = {pid.kd:g} s, "
-            f"Tf = {pid.derivative_filter:g} s. */",
+            f"   {', '.join(gains)}. */",
             f"float {function_name}(float e)",
             "{",
         ]

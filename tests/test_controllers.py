@@ -628,3 +628,12 @@ def test_c_code_has_only_the_terms_the_controller_has():
     assert "static" not in p_code and "e_prev" not in p_code
     pi_code = PID(kp=-0.4, ki=-5.0).implementation(0.01, "backward_diff").c_code()
     assert "e_prev" not in pi_code and "integral = i_next;" in pi_code
+
+
+def test_c_code_comment_names_only_the_controllers_own_gains():
+    pd_code = PID(kp=-0.4, kd=-0.01, derivative_filter=0.02).implementation(0.01).c_code()
+    header = pd_code.split("*/")[0]
+    assert "kd = -0.01 s" in header and "Tf = 0.02 s" in header
+    assert "ki" not in header
+    p_header = PID(kp=-0.4).implementation(0.01).c_code().split("*/")[0]
+    assert "kd" not in p_header and "Tf" not in p_header

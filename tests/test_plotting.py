@@ -637,3 +637,18 @@ def test_plot_xy_shades_spans_behind_the_curves_and_takes_colours_by_meaning(no_
     assert all(patch.get_zorder() < ax.lines[0].get_zorder() for patch in ax.patches)
     assert ax.get_ylim() == (0.8, 1.2)
     assert_no_grey_but_the_recording(fig)
+
+
+def test_series_take_their_colour_by_meaning(no_warnings):
+    # Three curves of ours after the recording: none may be drawn in the report's red.
+    fig, ax = plotting.figure()
+    t = [0.0, 1.0]
+    series = {"recording": [0, 1], "sampled": [0, 1], "continuous": [0, 1]}
+    plotting.plot_series(ax, t, series, colors=["model", "other"])
+    assert [line.get_color() for line in ax.lines] == [
+        plotting.COLORS["measured"],
+        plotting.COLORS["model"],
+        plotting.COLORS["other"],
+    ]
+    with pytest.raises(ValueError, match="unknown colour"):
+        plotting.plot_series(ax, t, series, colors=["blue", "other"])

@@ -169,9 +169,9 @@ def plot_xy(
             value, color=line_colors[i % 3], ls=("--", "-.", ":")[i // 3 % 3], lw=1.0, label=label
         )
     for i, (label, value) in enumerate((vlines or {}).items()):
-        ax.axvline(
-            value, color=line_colors[i % 3], ls=(":", "-.", "--")[i // 3 % 3], lw=1.0, label=label
-        )
+        style = (":", "-.", "--")[i // 3 % 3]
+        # Above the curves and thick enough to be seen on the edge of a shaded span.
+        ax.axvline(value, color=line_colors[i % 3], ls=style, lw=1.4, zorder=3, label=label)
     if logx:
         ax.set_xscale("log")
     if logy:

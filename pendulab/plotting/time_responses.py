@@ -20,6 +20,27 @@ _SERIES_STYLES = [
     {"color": COLORS["truth"], "lw": 1.3, "ls": ":"},
 ]
 
+#: The style of a curve by the meaning of its colour (a key of :data:`COLORS`).
+_STYLE_BY_MEANING = {
+    "model": _SERIES_STYLES[1],
+    "report": _SERIES_STYLES[2],
+    "extra": _SERIES_STYLES[3],
+    "truth": _SERIES_STYLES[4],
+    "other": {"color": COLORS["other"], "lw": 1.3, "ls": "--"},
+}
+
+
+def _styles(n: int, colors: list | None) -> list[dict]:
+    """Styles of ``n`` series: the recording first, then by position or by ``colors``."""
+    if colors is None:
+        return [_SERIES_STYLES[i % len(_SERIES_STYLES)] for i in range(n)]
+    unknown = [c for c in colors if c not in _STYLE_BY_MEANING]
+    if unknown:
+        raise ValueError(
+            f"unknown colour {unknown[0]!r}; expected one of {list(_STYLE_BY_MEANING)}"
+        )
+    return [_SERIES_STYLES[0]] + [_STYLE_BY_MEANING[c] for c in colors][: n - 1]
+
 
 def plot_series(
     ax,
@@ -30,6 +51,7 @@ def plot_series(
     degrees: bool = True,
     xlim=None,
     legend: bool = True,
+    colors: list | None = None,
 ):
     r"""Draw several signals against time; the first is styled as the measurement.
 
@@ -50,6 +72,10 @@ def plot_series(
         to the data inside it.
     legend : bool, default True
         Draw a legend on ``ax``, outside the axes to the right (never on the data).
+    colors : list of str, optional
+        Meaning of each series after the first, as keys of :data:`COLORS`
+        (``"model"``, ``"report"``, ``"extra"``, ``"truth"``, ``"other"``);
+        default by position (blue, red, teal, orange).
 
     Returns
     -------
@@ -58,13 +84,11 @@ def plot_series(
     """
     scale = 180.0 / np.pi if degrees else 1.0
     t = np.asarray(t, float)
-    for i, (label, values) in enumerate(series.items()):
-        ax.plot(
-            t,
-            scale * np.asarray(values, float),
-            label=label,
-            **_SERIES_STYLES[i % len(_SERIES_STYLES)],
-        )
+    styles = _styles(len(series), colors)
+    if len(styles) < len(series):
+        raise ValueError(f"{len(series) - 1} series after the recording, {len(colors)} colours")
+    for style, (label, values) in zip(styles, series.items(), strict=True):
+        ax.plot(t, scale * np.asarray(values, float), label=label, **style)
     ax.set_xlabel(r"time $t$ (s)")
     ax.set_ylabel(ylabel)
     if xlim is not None:
@@ -89,6 +113,7 @@ def plot_response_grid(
     height: float = 2.6,
     spaced: bool = False,
     recording_on_top: bool = False,
+    colors: list | None = None,
 ):
     r"""A grid of :func:`plot_series` panels; returns the figure.
 
@@ -107,6 +132,8 @@ def plot_response_grid(
         Height of one row of panels (inches).
     spaced, recording_on_top : bool, default False
         More room between rows (for titles); the first series (recording) over the others.
+    colors : list of str, optional
+        Meaning of the series after the recording, as for :func:`plot_series`.
 
     Returns
     -------
@@ -125,6 +152,7 @@ def plot_response_grid(
             degrees=degrees,
             xlim=panel.get("xlim"),
             legend=False,
+            colors=colors,
         )
         ax.set_title(panel["title"])
         if recording_on_top:

@@ -187,7 +187,15 @@ _ENTRIES = [
         calibrated=True,
     ),
     # §2.4.2 state space (row, column from 1)
-    _lab("ss.A21", -61.8768, "1/s²", "§2.4.2", "pendulum stiffness", symbol="$A_{21} = -g/l$"),
+    _lab(
+        "ss.A21",
+        -61.8768,
+        "1/s²",
+        "§2.4.2",
+        "pendulum stiffness",
+        symbol="$A_{21} = -g/l$",
+        calibrated=True,  # -a0 of the AR(2) pendulum, to which the truth was calibrated
+    ),
     _lab("ss.A22", -0.3136, "1/s", "§2.4.2", "pendulum damping", symbol="$A_{22} = -b/(m l^2)$"),
     _lab(
         "ss.A23", 222.1301, "1/s²", "§2.4.2", "coupling to the arm", symbol="$A_{23} = -K\\alpha$"
@@ -203,7 +211,15 @@ _ENTRIES = [
     _lab("ss.A43", -272.0799, "1/s²", "§2.4.2", "servo stiffness", symbol="$A_{43} = -\\alpha$"),
     _lab("ss.A44", -38.9897, "1/s", "§2.4.2", "servo damping", symbol="$A_{44} = -\\beta$"),
     _lab("ss.B2", -222.1488, "1/s²", "§2.4.2", "input to the pendulum", symbol="$B_2 = K\\gamma$"),
-    _lab("ss.B4", 240.9646, "1/s²", "§2.4.2", "input to the servo", symbol="$B_4 = \\gamma$"),
+    _lab(
+        "ss.B4",
+        240.9646,
+        "1/s²",
+        "§2.4.2",
+        "input to the servo",
+        symbol="$B_4 = \\gamma$",
+        calibrated=True,  # the servo's gamma, to which the truth was calibrated
+    ),
     # §2.4.3 delay (the truth's worst dead time is 0.06 s)
     _lab(
         "delay.worst",
