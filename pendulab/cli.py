@@ -347,7 +347,11 @@ def _cartpole(args) -> int:
         f"  {model}, g = {summary['gravity']:g} m/s^2; 1000 N for 1 ms at t = 0 (1 N s); "
         f"{values['t-final']:g} s"
     )
-    poles = ", ".join(_format_pole(complex(re, im)) for re, im in summary["closed_loop_poles"])
+    # Conjugate pairs once, with ±; real poles without a zero imaginary part.
+    pairs = [complex(re, im) for re, im in summary["closed_loop_poles"] if im >= -1e-12]
+    poles = ", ".join(
+        f"{p.real:.4f} ± {p.imag:.4f}j" if p.imag > 1e-12 else f"{p.real:.4f}" for p in pairs
+    )
     print(f"  closed-loop poles  {poles} rad/s: {'stable' if summary['stable'] else 'UNSTABLE'}")
     print(
         f"  peak angle         {_format_value(summary['peak'], 'rad')} at "
