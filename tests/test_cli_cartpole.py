@@ -117,7 +117,7 @@ def test_an_unstable_controller_exits_0_with_its_poles(capsys):
 def test_text_output(capsys):
     assert main(["cartpole", *THESIS_RL]) == 0
     out = capsys.readouterr().out
-    assert "-3.5387 + 0.6870j" in out and "stable" in out
+    assert "-90.6044, -3.5387 ± 0.6870j rad/s: stable" in out
     assert "peak angle         0.0403 rad" in out
     assert main(["cartpole", "--kp", "10", "--ki", "0", "--kd", "0"]) == 0
     assert "UNSTABLE" in capsys.readouterr().out
