@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+import re
+
 import control as ct
 import numpy as np
+import pandas as pd
 import pytest
 
 from pendulab.display import (
@@ -13,6 +16,7 @@ from pendulab.display import (
     number,
     polynomial_latex,
     roots,
+    table,
     tf_latex,
 )
 
@@ -70,3 +74,78 @@ def test_roots_write_pairs_once_repeats_with_multiplicity_and_zero_as_zero():
     values = [-14.679 + 1e-9j, -14.679 - 1e-9j, -0.18 + 7.881j, -0.18 - 7.881j, 3e-12]
     assert roots(values) == "−14.679 (×2), −0.180 ± 7.881j, 0"
     assert roots([]) == ""
+
+
+def _markdown_rows(markdown: str) -> list[list[str]]:
+    """The cells of a Markdown table's lines, split on unescaped pipes (separator row left out)."""
+    rows = []
+    for line in markdown.splitlines():
+        if not line.startswith("|") or set(line) <= set("|-"):
+            continue
+        cells = re.split(r"(?<!\\)\|", line)[1:-1]
+        rows.append([cell.strip() for cell in cells])
+    return rows
+
+
+def test_table_is_numbered_and_captioned_with_the_index_as_first_column():
+    frame = pd.DataFrame(
+        {"pole (rad/s)": [-14.679, 0.5], "note": ["fast", "slow"]},
+        index=pd.Index(["servo", "pendulum"]),
+    )
+    result = table(frame, label="tbl-test", caption="Two poles.", index_name="part")
+    markdown = result.to_markdown()
+    assert markdown.startswith(":::{table} Two poles.\n:name: tbl-test\n")
+    assert markdown.rstrip().endswith(":::")
+    header, *rows = _markdown_rows(markdown)
+    assert header == ["part", "pole (rad/s)", "note"]
+    assert [row[0] for row in rows] == ["servo", "pendulum"]
+    # Negative numbers with a Unicode minus, never an ASCII hyphen.
+    assert rows[0][1] == "−14.679" and "-14.679" not in markdown
+
+
+def test_table_writes_a_rounded_float_column_as_pandas_shows_it():
+    # pandas pads a column to its longest fraction (6.2850 beside 6.2464): an independent route.
+    values = [6.2464, 6.285, 96.22, -0.0]
+    frame = pd.DataFrame({"x": values}, index=["a", "b", "c", "d"])
+    expected = frame["x"].to_string(index=False).split()
+    ours = table(frame, label="tbl-x", caption="x.").frame["x"].tolist()
+    assert [text.replace("−", "-") for text in ours[:3]] == expected[:3]
+    assert ours[3] == "0.0000"  # no negative zero, where pandas writes -0.0000
+    assert table(frame, label="tbl-x", caption="x.", digits=1).frame["x"][2] == "96.2"
+
+
+def test_table_shows_no_bare_row_count_and_writes_a_multiindex_level_per_column():
+    plain = pd.DataFrame({"a": ["p", "q", "r"]})  # a default RangeIndex: a row count, not data
+    header, *rows = _markdown_rows(table(plain, label="tbl-p", caption="p.").to_markdown())
+    assert header == ["a"] and [row[0] for row in rows] == ["p", "q", "r"]
+    index = pd.MultiIndex.from_product([["backward", "Tustin"], ["report", "ours"]])
+    frame = pd.DataFrame({"|z|": [0.98, 0.99, 1.0011, 1.001]}, index=index)
+    result = table(frame, label="tbl-m", caption="m.", index_name=("method", "plant"))
+    header, *rows = _markdown_rows(result.to_markdown())
+    assert header == ["method", "plant", "\\|z\\|"]  # a pipe in a header is escaped
+    assert [row[:2] for row in rows] == [
+        ["backward", "report"],
+        ["", "ours"],
+        ["Tustin", "report"],
+        ["", "ours"],
+    ]
+
+
+def test_table_keeps_complex_numbers_and_units_together():
+    frame = pd.DataFrame({"poles": ["−6.30 ± 5.18j"], "delay": ["delay 0.065 s"]}, index=["u"])
+    cells = table(frame, label="tbl-c", caption="c.").frame.iloc[0].tolist()
+    assert cells == ["u", "−6.30\u00a0±\u00a05.18j", "delay 0.065\u00a0s"]
+
+
+@pytest.mark.parametrize(
+    ("frame", "options", "message"),
+    [
+        (pd.DataFrame({"x": [1.0, np.nan]}, index=["a", "b"]), {}, "row 'b', column 'x'"),
+        (pd.DataFrame({"x": [1.0]}, index=["a"]), {"caption": ""}, "caption"),
+        (pd.DataFrame({"x": [1.0]}, index=["a"]), {"label": "tbl x"}, "label"),
+        (pd.DataFrame({"x": [1.0]}, index=pd.Index(["a"], name="x")), {}, "same header"),
+    ],
+)
+def test_table_rejects_missing_cells_and_bad_labels(frame, options, message):
+    with pytest.raises(ValueError, match=message):
+        table(frame, **({"label": "tbl-t", "caption": "t."} | options))
