@@ -59,6 +59,12 @@ sphinx:
     numfig: true
     math_numfig: true
     numfig_secnum_depth: 1
+    # Non-breaking spaces: "Fig. 5.1" and "Table 5.1" never break across lines.
+    numfig_format:
+      figure: "Fig.\u00a0%s"
+      table: "Table\u00a0%s"
+      code-block: "Listing\u00a0%s"
+      section: "Section\u00a0%s"
     bibtex_reference_style: author_year
     bibtex_default_style: pendulab
     html_static_path: ["_build/.assets", "book/_static"]

@@ -16,6 +16,7 @@ parts:
     numbered: true
     chapters:
       - file: book/06_cartpole_model
+      - file: book/07_cartpole_pid
   - caption: "Back matter"
     chapters:
       - file: book/data

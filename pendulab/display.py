@@ -173,8 +173,8 @@ def glue_values(values: dict, prefix: str = "") -> None:
     for name, value in values.items():
         if isinstance(value, (bool, np.bool_)):
             raise TypeError(f"{prefix}{name}: glue a number, not a truth value")
-        if not isinstance(value, str) and np.isscalar(value):
-            value = float(value)
+        if not isinstance(value, str) and (np.isscalar(value) or np.ndim(value) == 0):
+            value = float(value)  # also a 0-d array, e.g. the max of a python-control signal
         glue(f"{prefix}{name}", value, display=False)
 
 

@@ -149,3 +149,15 @@ def test_table_keeps_complex_numbers_and_units_together():
 def test_table_rejects_missing_cells_and_bad_labels(frame, options, message):
     with pytest.raises(ValueError, match=message):
         table(frame, **({"label": "tbl-t", "caption": "t."} | options))
+
+
+def test_glue_values_glues_a_zero_dimensional_array_as_a_number(monkeypatch):
+    import myst_nb
+
+    glued = {}
+    monkeypatch.setattr(myst_nb, "glue", lambda name, value, display: glued.update({name: value}))
+    from pendulab.display import glue_values
+
+    glue_values({"peak": np.max(np.array([[0.5, 2.0]]), axis=1)[0], "zero_d": np.array(3.0)})
+    assert glued == {"peak": 2.0, "zero_d": 3.0}
+    assert all(type(v) is float for v in glued.values())

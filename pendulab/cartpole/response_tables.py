@@ -1,4 +1,4 @@
-"""Several controllers' responses to the force pulse, side by side, as the book prints them.
+"""Several controllers' responses, side by side, as the book prints them.
 
 :func:`disturbance_table` turns the
 :class:`~pendulab.cartpole.angle_loop.DisturbanceRejection` of each controller
@@ -6,28 +6,36 @@ into one row of text: the closed-loop poles, the largest angle and when it
 occurs, the settling time (or why there is none), the largest control force,
 and where the cart is going at the end. Numbers are written as the book writes
 them (:mod:`pendulab.notation`: Unicode minus signs, never a negative zero).
+:func:`survival_table` gives, for each controller and each actuator limit, the
+largest initial angle from which it recovers on the nonlinear plant
+(:func:`~pendulab.cartpole.lqr_baseline.largest_initial_angle`).
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+import math
+from collections.abc import Mapping, Sequence
 
 import pandas as pd
 
 from ..notation import number, roots
 from .angle_loop import DisturbanceRejection
+from .lqr_baseline import largest_initial_angle
+from .model import THESIS_PARAMETERS, CartPoleParameters
 
-__all__ = ["DISTURBANCE_COLUMNS", "settling_text", "disturbance_table"]
+__all__ = ["DISTURBANCE_COLUMNS", "settling_text", "disturbance_table", "survival_table"]
 
-#: The columns of :func:`disturbance_table`, in order, with their units.
+#: The columns of :func:`disturbance_table`, in order, with their units: the poles, the largest
+#: angle and its time, the settling time, the largest control force, the cart's final velocity
+#: and its largest excursion ``|x|``.
 DISTURBANCE_COLUMNS = (
     "closed-loop poles (rad/s)",
     "peak θ (rad)",
     "at t (s)",
-    "settling time (s)",
-    "peak force (N)",
-    "final cart velocity (m/s)",
-    "largest |x| (m)",
+    "settling (s)",
+    "peak F (N)",
+    "final ẋ (m/s)",
+    "cart travel (m)",
 )
 
 
@@ -108,5 +116,64 @@ def disturbance_table(
             number(result.cart_excursion, 3),
         ]
     frame = pd.DataFrame.from_dict(rows, orient="index", columns=list(DISTURBANCE_COLUMNS))
+    frame.index.name = "controller"
+    return frame
+
+
+def survival_table(
+    controllers: Mapping,
+    params: CartPoleParameters = THESIS_PARAMETERS,
+    *,
+    force_limits: Sequence[float | None] = (None,),
+    tolerance: float = 0.01,
+    grid: int = 4,
+) -> pd.DataFrame:
+    """The largest initial angle each controller recovers from, for each actuator limit.
+
+    Parameters
+    ----------
+    controllers : mapping of str to controller
+        Label to a law or an angle controller, as
+        :func:`~pendulab.cartpole.lqr_baseline.largest_initial_angle` takes them.
+    params : CartPoleParameters
+        The cart-pole's parameters.
+    force_limits : sequence of float or None, default (None,)
+        Actuator limits to try (N, positive); ``None`` for an unlimited force.
+    tolerance : float, default 0.01
+        Width of the final bracket of each search (rad).
+    grid : int, default 4
+        Intervals of the search's first, coarse grid below pi/2.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per controller (index name ``"controller"``), one column per
+        limit, ``"any force (rad)"`` or ``"|F| ≤ 20 N (rad)"``: the largest
+        initial angle (rad) found to recover, rounded *down* to the decimals
+        the tolerance resolves (so the angle shown still recovers).
+
+    Raises
+    ------
+    ValueError
+        If there are no controllers or no limits, or a limit is not positive
+        and finite.
+    """
+    if not controllers:
+        raise ValueError("no controllers to search")
+    if not force_limits:
+        raise ValueError("no force limits: use (None,) for an unlimited force")
+    columns = {}
+    for limit in force_limits:
+        if limit is not None and not (math.isfinite(limit) and limit > 0):
+            raise ValueError(f"a force limit must be positive and finite (N), got {limit!r}")
+        name = "any force (rad)" if limit is None else f"|F| ≤ {limit:g} N (rad)"
+        columns[name] = {
+            str(label): largest_initial_angle(
+                controller, params, force_limit=limit, tolerance=tolerance, grid=grid
+            )
+            for label, controller in controllers.items()
+        }
+    scale = 10.0 ** max(0, math.ceil(-math.log10(tolerance)))
+    frame = pd.DataFrame(columns).map(lambda angle: math.floor(angle * scale) / scale)
     frame.index.name = "controller"
     return frame

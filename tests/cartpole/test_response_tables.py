@@ -4,7 +4,9 @@ Independent routes: the poles written in the table, read back, against
 ``control.feedback`` of ``P_pend`` and ``C(s)`` (no ``minreal``, the pole at
 the origin dropped by hand); the PID's slow pole against its closed form
 ``-(ki - b g)/(kp - (M + m) g)``; the peak force of a proportional controller
-against ``kp`` times the largest ``|theta|`` (``F = -kp theta`` exactly).
+against ``kp`` times the largest ``|theta|`` (``F = -kp theta`` exactly); the
+survival angle against :func:`~pendulab.cartpole.lqr_baseline.survives` on either
+side of it, and a force limit that never widens the range.
 """
 
 from __future__ import annotations
@@ -21,6 +23,7 @@ from pendulab.cartpole.response_tables import (
     DISTURBANCE_COLUMNS,
     disturbance_table,
     settling_text,
+    survival_table,
 )
 
 GAINS = {
@@ -66,7 +69,7 @@ def test_poles_read_back_match_control_feedback(table, label):
     if GAINS[label][1]:  # the integrator's pole at the origin cancels P_pend's zero
         poles = np.delete(poles, np.argmin(np.abs(poles)))
     written = _read_roots(table.loc[label, "closed-loop poles (rad/s)"])
-    # Four decimals: measured differences below 5e-5 rad/s (the rounding).
+    # Four decimals: measured up to 4.2e-5 rad/s, the rounding (at most 5e-5).
     assert written == pytest.approx(np.sort_complex(poles), abs=6e-5)
 
 
@@ -84,21 +87,24 @@ def test_slow_pole_of_the_pid_is_not_written_as_zero(table):
 def test_peak_force_of_a_proportional_controller_is_kp_times_the_largest_angle(runs, table):
     theta = np.asarray(runs["P 10"].response.outputs[2], float)
     expected = GAINS["P 10"][0] * np.max(np.abs(theta))
-    # F = -kp theta at every sample: equal to the written rounding (0.05 N).
-    assert float(table.loc["P 10", "peak force (N)"]) == pytest.approx(expected, abs=0.051)
+    # F = -kp theta at every sample: measured 0.012 N, the rounding to 0.1 N (at most 0.05).
+    assert float(table.loc["P 10", "peak F (N)"]) == pytest.approx(expected, abs=0.051)
 
 
 def test_settling_says_why_there_is_none(runs, table):
-    assert table.loc["P 10", "settling time (s)"] == "unstable"
-    assert table.loc["PI 100/1", "settling time (s)"] == "not settled"
-    assert float(table.loc["PID 100/1/20", "settling time (s)"]) < 5.0
-    assert settling_text(runs["PID 100/1/20"], digits=1) == f"{runs['PID 100/1/20'].settling_time:.1f}"
+    assert table.loc["P 10", "settling (s)"] == "unstable"
+    assert table.loc["PI 100/1", "settling (s)"] == "not settled"
+    assert float(table.loc["PID 100/1/20", "settling (s)"]) < 5.0
+    assert (
+        settling_text(runs["PID 100/1/20"], digits=1)
+        == f"{runs['PID 100/1/20'].settling_time:.1f}"
+    )
 
 
 def test_negative_numbers_have_a_unicode_minus_and_no_negative_zero(table):
     text = " ".join(table.to_numpy().ravel())
     assert "-" not in text
-    assert table.loc["PID 100/1/20", "final cart velocity (m/s)"].startswith("−")
+    assert table.loc["PID 100/1/20", "final ẋ (m/s)"].startswith("−")
     assert not re.search(r"−0\.0+(?![\d])", text)
 
 
@@ -109,3 +115,37 @@ def test_bad_input():
         disturbance_table({"bad": 1.0})
     with pytest.raises(ValueError, match="expected a DisturbanceRejection"):
         settling_text(None)
+
+
+# --------------------------------------------------------------------------- survival
+@pytest.fixture(scope="module")
+def survival():
+    from pendulab.cartpole.lqr_baseline import lqr_law
+
+    controllers = {"LQR": lqr_law(), "PID 100/1/20": angle_pid(*GAINS["PID 100/1/20"])}
+    return survival_table(controllers, force_limits=(None, 20.0), tolerance=0.01)
+
+
+def test_survival_table_brackets_the_boundary(survival):
+    from pendulab.cartpole.lqr_baseline import lqr_law, survives
+
+    angle = float(survival.loc["LQR", "any force (rad)"])
+    # Measured: the LQR recovers from 0.5952 rad and falls from 0.597; the table says 0.59.
+    assert survives(lqr_law(), angle)
+    assert not survives(lqr_law(), angle + 0.02)
+
+
+def test_a_force_limit_never_widens_the_range(survival):
+    # Measured: 0.595 → 0.515 rad (LQR) and 1.522 → 1.233 rad (PID) with 20 N.
+    assert list(survival.columns) == ["any force (rad)", "|F| ≤ 20 N (rad)"]
+    assert (survival["|F| ≤ 20 N (rad)"] < survival["any force (rad)"]).all()
+    assert survival.index.name == "controller"
+
+
+def test_survival_table_bad_input():
+    with pytest.raises(ValueError, match="no controllers"):
+        survival_table({})
+    with pytest.raises(ValueError, match="no force limits"):
+        survival_table({"P": angle_pid(10, 0, 0)}, force_limits=())
+    with pytest.raises(ValueError, match="positive and finite"):
+        survival_table({"P": angle_pid(10, 0, 0)}, force_limits=(-1.0,))
