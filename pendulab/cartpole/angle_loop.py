@@ -358,6 +358,15 @@ def _settling_time(t: np.ndarray, theta: np.ndarray, largest: float) -> float | 
     return float(t[i] + fraction * (t[i + 1] - t[i]))
 
 
+def _drift(t: np.ndarray, x: np.ndarray, window: float = 1.0) -> float:
+    """Mean velocity over the last ``window`` seconds (at most half the run), m/s."""
+    if len(t) < 2:
+        return float("nan")  # a run cut at its first sample has no drift
+    span = min(window, 0.5 * (t[-1] - t[0]))
+    start = min(int(np.searchsorted(t, t[-1] - span)), len(t) - 2)
+    return float((x[-1] - x[start]) / (t[-1] - t[start]))
+
+
 @dataclass(frozen=True)
 class DisturbanceRejection:
     """How a controller rejects the force pulse: the numbers the chapter and the CLI print.
@@ -387,6 +396,9 @@ class DisturbanceRejection:
         The largest ``|F|`` of the controller, without the disturbance (N).
     cart_velocity : float
         The cart's velocity at the end (m/s).
+    cart_drift : float
+        The cart's mean velocity over the last second (m/s): its drift, which
+        an oscillation of the cart does not hide as it does the final velocity.
     cart_excursion : float
         The largest ``|x|`` (m).
     gravity : float
@@ -415,6 +427,7 @@ class DisturbanceRejection:
     settling_time: float | None
     peak_force: float
     cart_velocity: float
+    cart_drift: float
     cart_excursion: float
     gravity: float
     nonlinear: bool
@@ -438,7 +451,8 @@ class DisturbanceRejection:
             ``controller``; ``closed_loop_poles`` as ``[re, im]`` pairs (rad/s);
             ``stable``; ``peak`` (rad), ``t_peak`` (s), ``undershoot`` (rad),
             ``settling_time`` (s or None), ``peak_force`` (N), ``cart_velocity``
-            (m/s), ``cart_excursion`` (m), ``gravity`` (m/s²), ``nonlinear``,
+            (m/s), ``cart_drift`` (m/s), ``cart_excursion`` (m), ``gravity``
+            (m/s²), ``nonlinear``,
             ``fallen``, ``diverged``, ``impulse`` (N·s), ``t_final`` and
             ``time_step`` (s).
         """
@@ -461,6 +475,7 @@ class DisturbanceRejection:
             "settling_time": number(self.settling_time),
             "peak_force": number(self.peak_force),
             "cart_velocity": number(self.cart_velocity),
+            "cart_drift": number(self.cart_drift),
             "cart_excursion": number(self.cart_excursion),
             "gravity": float(self.gravity),
             "nonlinear": bool(self.nonlinear),
@@ -532,6 +547,7 @@ def disturbance_rejection(
         settling_time=settling,
         peak_force=float(np.max(np.abs(signals["F"]))),
         cart_velocity=float(signals["x_dot"][-1]),
+        cart_drift=_drift(t, signals["x"]),
         cart_excursion=float(np.max(np.abs(signals["x"]))),
         gravity=params.gravity,
         nonlinear=nonlinear,

@@ -26,15 +26,15 @@ from .model import THESIS_PARAMETERS, CartPoleParameters
 __all__ = ["DISTURBANCE_COLUMNS", "settling_text", "disturbance_table", "survival_table"]
 
 #: The columns of :func:`disturbance_table`, in order, with their units: the poles, the largest
-#: angle and its time, the settling time, the largest control force, the cart's final velocity
-#: and its largest excursion ``|x|``.
+#: angle and its time, the settling time, the largest control force, the cart's drift (its mean
+#: velocity over the last second) and its largest excursion ``|x|``.
 DISTURBANCE_COLUMNS = (
     "closed-loop poles (rad/s)",
     "peak θ (rad)",
     "at t (s)",
     "settling (s)",
     "peak F (N)",
-    "final ẋ (m/s)",
+    "cart drift (m/s)",
     "cart travel (m)",
 )
 
@@ -92,7 +92,8 @@ def disturbance_table(
         :func:`pendulab.notation.roots` writes them (conjugate pairs once,
         with ``±``), the peak angle (rad, 4 decimals) and its time (s, 3), the
         settling time (:func:`settling_text`), the peak force (N, 1), the
-        cart's final velocity (m/s, 3) and its largest excursion ``|x|`` (m, 3).
+        cart's drift (mean velocity over the last second, m/s, 3) and its
+        largest excursion ``|x|`` (m, 3).
 
     Raises
     ------
@@ -112,7 +113,7 @@ def disturbance_table(
             number(result.t_peak, 3),
             settling_text(result),
             number(result.peak_force, 1),
-            number(result.cart_velocity, 3),
+            number(result.cart_drift, 3),
             number(result.cart_excursion, 3),
         ]
     frame = pd.DataFrame.from_dict(rows, orient="index", columns=list(DISTURBANCE_COLUMNS))

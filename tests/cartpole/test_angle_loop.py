@@ -18,6 +18,7 @@ import control as ct
 import numpy as np
 import pytest
 
+from pendulab import cartpole
 from pendulab.cartpole.angle_loop import (
     PULSE_WIDTH,
     angle_loop_summary,
@@ -295,3 +296,19 @@ def test_a_run_is_fast():
         disturbance_rejection(pid, nonlinear=nonlinear)
         # Measured: 0.04 s linear, 0.03 s nonlinear; the brief asks for < 0.5 s.
         assert time.perf_counter() - start < 0.5
+
+
+def test_cart_drift_is_the_mean_velocity_not_the_oscillation():
+    # Under the PID 100/1/20 the cart moves on its slow mode alone: the drift equals the final
+    # velocity (measured 1.0e-4 relative). Under the nearly undamped PI 100/1 the final velocity
+    # is mostly the 20.6 rad/s oscillation (−0.95 m/s), while the drift, like a least-squares
+    # slope of x over the last 2 s (−0.104 m/s), is −0.099 m/s (measured 5 % apart).
+    pid = cartpole.disturbance_rejection(cartpole.angle_pid(100.0, 1.0, 20.0))
+    assert pid.cart_drift == pytest.approx(pid.cart_velocity, rel=3e-4)
+    pi = cartpole.disturbance_rejection(cartpole.angle_pid(100.0, 1.0, 0.0))
+    t, x = pi.response.time, pi.response.outputs[0]
+    late = t > t[-1] - 2.0
+    slope = np.polyfit(t[late], x[late], 1)[0]
+    assert pi.cart_drift == pytest.approx(slope, rel=0.15)
+    assert abs(pi.cart_velocity) > 5 * abs(pi.cart_drift)
+    assert pi.to_dict()["cart_drift"] == pytest.approx(pi.cart_drift)

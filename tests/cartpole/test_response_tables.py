@@ -104,7 +104,7 @@ def test_settling_says_why_there_is_none(runs, table):
 def test_negative_numbers_have_a_unicode_minus_and_no_negative_zero(table):
     text = " ".join(table.to_numpy().ravel())
     assert "-" not in text
-    assert table.loc["PID 100/1/20", "final ẋ (m/s)"].startswith("−")
+    assert table.loc["PID 100/1/20", "cart drift (m/s)"].startswith("−")
     assert not re.search(r"−0\.0+(?![\d])", text)
 
 
