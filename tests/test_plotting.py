@@ -652,3 +652,12 @@ def test_series_take_their_colour_by_meaning(no_warnings):
     ]
     with pytest.raises(ValueError, match="unknown colour"):
         plotting.plot_series(ax, t, series, colors=["blue", "other"])
+
+
+def test_root_locus_open_loop_points_can_leave_red_to_the_document(no_warnings):
+    loci = np.array([[-1.0 + 0j, -2.0 + 0j]]).T
+    fig = plotting.plot_root_locus(loci, [-1.0], [-3.0], open_loop="reference")
+    colors = {line.get_label(): line.get_color() for line in fig.axes[0].lines}
+    assert colors["open-loop poles"] == colors["zeros"] == plotting.COLORS["reference"]
+    with pytest.raises(ValueError, match="unknown colour"):
+        plotting.plot_root_locus(loci, [-1.0], [-3.0], open_loop="pink")

@@ -27,14 +27,16 @@ def _multiplicities(points, tolerance: float = 1e-6) -> list[tuple[complex, int]
 _MULTIPLE = {2: "double", 3: "triple", 4: "quadruple"}
 
 
-def _draw_locus(ax, loci, poles, zeros, marked, *, labels: bool, size: float = 1.0):
+def _draw_locus(
+    ax, loci, poles, zeros, marked, *, labels: bool, size: float = 1.0, open_loop: str = "report"
+):
     for branch in np.asarray(loci, complex).T:
         ax.plot(branch.real, branch.imag, color=COLORS["model"], lw=1.2)
     ax.plot(
         np.real(poles),
         np.imag(poles),
         "x",
-        color=COLORS["report"],
+        color=COLORS[open_loop],
         ms=8 * size,
         mew=1.6,
         label="open-loop poles" if labels else None,
@@ -44,7 +46,7 @@ def _draw_locus(ax, loci, poles, zeros, marked, *, labels: bool, size: float = 1
         np.imag(zeros),
         "o",
         mfc="none",
-        color=COLORS["report"],
+        color=COLORS[open_loop],
         ms=7 * size,
         label="zeros" if labels else None,
     )
@@ -89,6 +91,7 @@ def plot_root_locus(
     ylim=None,
     asymptotes: tuple[float, np.ndarray] | None = None,
     inset: tuple[tuple[float, float], tuple[float, float]] | None = None,
+    open_loop: str = "report",
 ):
     """Root locus branches, open-loop poles (x) and zeros (o), with repeated ones labelled.
 
@@ -112,6 +115,10 @@ def plot_root_locus(
     inset : tuple, optional
         ``(xlim, ylim)`` of a zoomed inset (rad/s), for branches too small to
         see at the main scale; drawn in the left part of the axes.
+    open_loop : str, default "report"
+        Colour (a key of :data:`~pendulab.plotting.COLORS`) of the open-loop
+        poles and zeros: ``"report"`` when the plant is the document's model,
+        ``"reference"`` (black) when red is kept for the document's own points.
 
     Returns
     -------
@@ -119,7 +126,9 @@ def plot_root_locus(
         The s-plane figure.
     """
     fig, ax = figure(figsize=(7.0, 4.6))
-    _draw_locus(ax, loci, poles, zeros, marked, labels=True)
+    if open_loop not in COLORS:
+        raise ValueError(f"unknown colour {open_loop!r}; expected one of {list(COLORS)}")
+    _draw_locus(ax, loci, poles, zeros, marked, labels=True, open_loop=open_loop)
     if xlim:
         ax.set_xlim(*xlim)
     if ylim:
@@ -145,7 +154,7 @@ def plot_root_locus(
     if inset is not None:
         (ix0, ix1), (iy0, iy1) = inset
         zoom = ax.inset_axes([0.1, 0.05, 0.32, 0.9])
-        _draw_locus(zoom, loci, poles, zeros, marked, labels=False, size=0.8)
+        _draw_locus(zoom, loci, poles, zeros, marked, labels=False, size=0.8, open_loop=open_loop)
         zoom.set_xlim(ix0, ix1)
         zoom.set_ylim(iy0, iy1)
         zoom.tick_params(labelsize=7)
