@@ -70,7 +70,8 @@ def roots(values, digits: int = 3, zero_tolerance: float = 1e-9) -> str:
     Returns
     -------
     str
-        Sorted by real part, e.g. ``"−14.679 (×2), −0.180 ± 7.881j, 0"``
+        Sorted by real part, e.g. ``"−14.679 (×2), −0.180 ± 7.881j, 0"``; a
+        real root too small for ``digits`` in powers of ten (``−2.0×10⁻⁴``)
         (a repeated root once, with its multiplicity); an empty string for no
         roots.
     """
@@ -81,7 +82,13 @@ def roots(values, digits: int = 3, zero_tolerance: float = 1e-9) -> str:
         if r.imag < -0.5 * 10.0**-digits:
             continue
         pair = r.imag > 0.5 * 10.0**-digits
-        texts.append("0" if r == 0 else complex_number(r, digits, pair=pair))
+        if r == 0:
+            texts.append("0")
+        elif not pair and abs(r.real) < 0.5 * 10.0**-digits:
+            # A slow real root that fixed point would write as 0: in powers of ten.
+            texts.append(scientific(r.real, 1))
+        else:
+            texts.append(complex_number(r, digits, pair=pair))
     shown = []
     for text in texts:  # a repeated root once, with its multiplicity
         if shown and shown[-1][0] == text:

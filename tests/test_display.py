@@ -161,3 +161,9 @@ def test_glue_values_glues_a_zero_dimensional_array_as_a_number(monkeypatch):
     glue_values({"peak": np.max(np.array([[0.5, 2.0]]), axis=1)[0], "zero_d": np.array(3.0)})
     assert glued == {"peak": 2.0, "zero_d": 3.0}
     assert all(type(v) is float for v in glued.values())
+
+
+def test_roots_write_a_slow_real_root_in_powers_of_ten_not_as_zero():
+    # The PID 100/1/20's slow pole at −2.04e-4 rad/s is not at the origin.
+    assert roots([-86.1787, -4.912, -2.04e-4], 3) == "−86.179, −4.912, −2.0×10⁻⁴"
+    assert roots([1e-12, -1.0], 3) == "−1.000, 0"
