@@ -661,3 +661,18 @@ def test_root_locus_open_loop_points_can_leave_red_to_the_document(no_warnings):
     assert colors["open-loop poles"] == colors["zeros"] == plotting.COLORS["reference"]
     with pytest.raises(ValueError, match="unknown colour"):
         plotting.plot_root_locus(loci, [-1.0], [-3.0], open_loop="pink")
+
+
+def test_reference_lines_are_black_and_told_apart_by_their_dashes(no_warnings):
+    fig = plotting.plot_xy(
+        [0.0, 1.0],
+        {"y": [0.0, 1.0]},
+        xlabel="x",
+        ylabel="y",
+        hlines={"h1": 0.1, "h2": 0.2},
+        vlines={"a": 0.2, "b": 0.4, "c": 0.6},
+    )
+    references = [line for line in fig.axes[0].lines if line.get_label() != "y"]
+    assert {line.get_color() for line in references} == {plotting.COLORS["reference"]}
+    vertical = [line for line in references if line.get_label() in ("a", "b", "c")]
+    assert len({str(line.get_linestyle()) for line in vertical}) == 3

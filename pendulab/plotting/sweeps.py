@@ -135,9 +135,10 @@ def plot_xy(
     logx, logy : bool, default False
         Logarithmic horizontal or vertical axis.
     hlines : dict, optional
-        ``label -> y value`` drawn as dashed horizontal lines.
+        ``label -> y value`` drawn as black horizontal lines (dashed, then
+        dash-dotted, dotted, ...).
     vlines : dict, optional
-        ``label -> x value`` drawn as dotted vertical lines.
+        ``label -> x value`` drawn as black vertical lines (dotted, then solid, ...).
     markers : bool, default False
         Mark each point as well as joining them.
     colors : list of str, optional
@@ -162,16 +163,16 @@ def plot_xy(
             ax.axvspan(start, end, color="#fbe3c8", zorder=0, lw=0, label=None if i else label)
     for color, (label, y) in zip(curve_colors, series.items(), strict=False):
         ax.plot(x, y, "o-" if markers else "-", ms=3, color=color, label=label)
-    # Reference lines: black first, then the other reference colours; never silently dropped.
-    line_colors = [COLORS["reference"], COLORS["truth"], COLORS["other"]]
+    # Reference lines are black (orange is the synthetic truth's, purple a curve of ours): told
+    # apart by their dash pattern, and never silently dropped.
+    dashes = ["--", "-.", ":", "-"]
     for i, (label, value) in enumerate((hlines or {}).items()):
-        ax.axhline(
-            value, color=line_colors[i % 3], ls=("--", "-.", ":")[i // 3 % 3], lw=1.0, label=label
-        )
+        style = dashes[i % len(dashes)]
+        ax.axhline(value, color=COLORS["reference"], ls=style, lw=1.0, label=label)
     for i, (label, value) in enumerate((vlines or {}).items()):
-        style = (":", "-.", "--")[i // 3 % 3]
+        style = dashes[(i + 2) % len(dashes)]
         # Above the curves and thick enough to be seen on the edge of a shaded span.
-        ax.axvline(value, color=line_colors[i % 3], ls=style, lw=1.4, zorder=3, label=label)
+        ax.axvline(value, color=COLORS["reference"], ls=style, lw=1.4, zorder=3, label=label)
     if logx:
         ax.set_xscale("log")
     if logy:
