@@ -1,0 +1,638 @@
+"""Fractional-order transfer functions Σ b_i s^β_i / Σ a_i s^α_i.
+
+:class:`FractionalTF` holds the numerator and denominator as lists of
+``(coefficient, order)`` pairs, evaluates them exactly on the principal
+branch (s^γ = |s|^γ e^{iγ arg s}, -π < arg s ≤ π), combines them with
+``+``, ``-``, ``*``, ``/`` and :meth:`~FractionalTF.feedback`, decides
+stability by Matignon's theorem and approximates them by Oustaloup filters.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from fractions import Fraction
+
+import control as ct
+import numpy as np
+
+from .commensurate_response import commensurate_impulse, commensurate_step
+from .matignon import matignon_stable
+from .oustaloup import oustaloup_zpk
+
+__all__ = ["FractionalTF"]
+
+_ORDER_DECIMALS = 12  # orders equal to 12 decimals are merged into one term
+_MAX_LAMBDA_DEGREE = 2000
+
+_TOKEN = re.compile(
+    r"\s*(?:(?P<num>(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)|(?P<op>[()+\-*/^])|(?P<s>s))"
+)
+
+
+def _normalize(terms) -> tuple[tuple[float, float], ...]:
+    """Merge equal orders, drop zero coefficients, sort by decreasing order."""
+    merged: dict[float, float] = {}
+    try:
+        pairs = [(float(c), float(o)) for c, o in terms]
+    except (TypeError, ValueError):
+        raise ValueError(
+            "FractionalTF: terms must be a list of (coefficient, order) pairs"
+        ) from None
+    for c, o in pairs:
+        if not (math.isfinite(c) and math.isfinite(o)):
+            raise ValueError(f"FractionalTF: non-finite term ({c!r}, {o!r})")
+        if o < 0:
+            raise ValueError(f"FractionalTF: orders must be >= 0, got {o!r}")
+        key = round(o, _ORDER_DECIMALS)
+        merged[key] = merged.get(key, 0.0) + c
+    return tuple(sorted(((c, o) for o, c in merged.items() if c != 0), key=lambda t: -t[1]))
+
+
+def _multiply(p, q):
+    return _normalize([(a * c, b + d) for a, b in p for c, d in q])
+
+
+def _power(s: np.ndarray, order: float) -> np.ndarray:
+    """Principal-branch s^order for complex s (0^0 = 1)."""
+    if order == 0:
+        return np.ones_like(s)
+    if float(order).is_integer():
+        return s ** int(order)
+    return np.power(s, order)
+
+
+def _evaluate(terms, s: np.ndarray) -> np.ndarray:
+    out = np.zeros_like(s)
+    for c, o in terms:
+        out = out + c * _power(s, o)
+    return out
+
+
+def _in_lambda(terms, q: float) -> np.ndarray:
+    """Coefficients in λ = s^q (highest power first) of Σ c s^o, o multiples of q."""
+    if not terms:
+        return np.zeros(1)
+    powers = [o / q for _, o in terms]
+    ints = [round(p) for p in powers]
+    if any(abs(p - k) > 1e-6 for p, k in zip(powers, ints, strict=True)):
+        raise ValueError(f"FractionalTF: orders are not multiples of q = {q!r}")
+    if max(ints) > _MAX_LAMBDA_DEGREE:
+        raise ValueError(f"FractionalTF: degree {max(ints)} in s^q too high (q = {q!r})")
+    coefficients = np.zeros(max(ints) + 1)
+    for (c, _), k in zip(terms, ints, strict=True):
+        coefficients[max(ints) - k] += c
+    return coefficients
+
+
+def _fmt(x: float) -> str:
+    if float(x).is_integer() and abs(x) < 1e15:
+        return str(int(x))
+    return repr(float(x))
+
+
+def _poly_str(terms, latex: bool) -> str:
+    if not terms:
+        return "0"
+    parts = []
+    for i, (c, o) in enumerate(terms):
+        sign = "-" if c < 0 else "+"
+        mag = abs(c)
+        if o == 0:
+            body = _fmt(mag)
+        else:
+            power = "s" if o == 1 else (f"s^{{{_fmt(o)}}}" if latex else f"s^{_fmt(o)}")
+            body = power if mag == 1 else f"{_fmt(mag)} {power}"
+        if i == 0:
+            parts.append(("-" if c < 0 else "") + body)
+        else:
+            parts.append(f" {sign} {body}")
+    return "".join(parts)
+
+
+class _Parser:
+    def __init__(self, text: str):
+        self.text = text
+        self.tokens: list[tuple[str, str, int]] = []
+        pos = 0
+        stripped = text.rstrip()
+        while pos < len(stripped):
+            m = _TOKEN.match(stripped, pos)
+            if not m or m.end() == pos:
+                bad = re.match(r"\s*([A-Za-z_]\w*|\S)", stripped[pos:]).group(1)
+                raise ValueError(f"FractionalTF.parse: unexpected token {bad!r} in {text!r}")
+            kind = m.lastgroup
+            self.tokens.append((kind, m.group(kind), m.start(kind)))
+            pos = m.end()
+        self.i = 0
+
+    def peek(self) -> tuple[str, str, int] | None:
+        return self.tokens[self.i] if self.i < len(self.tokens) else None
+
+    def fail(self, what: str):
+        tok = self.peek()
+        found = "end of input" if tok is None else repr(tok[1])
+        raise ValueError(f"FractionalTF.parse: expected {what}, found {found} in {self.text!r}")
+
+    def take(self, value: str) -> bool:
+        tok = self.peek()
+        if tok is not None and tok[1] == value:
+            self.i += 1
+            return True
+        return False
+
+    def number(self) -> float:
+        tok = self.peek()
+        if tok is None or tok[0] != "num":
+            self.fail("a number")
+        self.i += 1
+        return float(tok[1])
+
+    def term(self) -> tuple[float, float]:
+        tok = self.peek()
+        coefficient = 1.0
+        if tok is not None and tok[0] == "num":
+            coefficient = self.number()
+            self.take("*")
+            tok = self.peek()
+            if tok is None or tok[0] != "s":
+                return coefficient, 0.0
+        if tok is None or tok[0] != "s":
+            self.fail("a number or 's'")
+        self.i += 1
+        order = 1.0
+        if self.take("^"):
+            order = self.number()
+        return coefficient, order
+
+    def polynomial(self) -> list[tuple[float, float]]:
+        sign = -1.0 if self.take("-") else 1.0
+        if sign > 0:
+            self.take("+")
+        terms = []
+        while True:
+            c, o = self.term()
+            terms.append((sign * c, o))
+            if self.take("+"):
+                sign = 1.0
+            elif self.take("-"):
+                sign = -1.0
+            else:
+                return terms
+
+    def side(self) -> list[tuple[float, float]]:
+        if self.take("("):
+            terms = self.polynomial()
+            if not self.take(")"):
+                self.fail("')'")
+            return terms
+        start = self.i
+        terms = self.polynomial()
+        if len(terms) > 1 and self.peek() is not None:
+            self.i = start
+            self.fail("a single term or a parenthesized sum before '/'")
+        return terms
+
+    def parse(self):
+        num = self.side()
+        den = [(1.0, 0.0)]
+        if self.take("/"):
+            den = self.side()
+        if self.peek() is not None:
+            self.fail("end of input")
+        return num, den
+
+
+class FractionalTF:
+    r"""A SISO fractional-order transfer function.
+
+    H(s) = Σ_i b_i s^{β_i} / Σ_k a_k s^{α_k}, orders β_i, α_k ≥ 0 real,
+    evaluated on the principal branch of s^γ. Terms of equal order are
+    merged; nothing is cancelled between numerator and denominator.
+
+    Parameters
+    ----------
+    num, den : list of (float, float)
+        ``(coefficient, order)`` pairs of numerator and denominator.
+
+    Attributes
+    ----------
+    num, den : tuple of (float, float)
+        Normalized terms, by decreasing order.
+
+    Notes
+    -----
+    Products with python-control objects: a continuous SISO
+    :class:`control.TransferFunction` or :class:`control.StateSpace` (either
+    side) gives a :class:`FractionalTF` (the LTI becomes exact integer-order
+    terms); a :class:`control.FrequencyResponseData` gives a
+    :class:`control.FrequencyResponseData` at its frequencies (the product of
+    the two exact frequency responses).
+    """
+
+    def __init__(self, num, den):
+        self.num = _normalize(num)
+        self.den = _normalize(den)
+        if not self.den:
+            raise ValueError("FractionalTF: the denominator is zero")
+
+    # -- construction ---------------------------------------------------------
+    @classmethod
+    def parse(cls, text: str) -> FractionalTF:
+        """Build from text such as ``"1/(0.8 s^2.2 + 0.5 s^0.9 + 1)"``.
+
+        Grammar: ``side ['/' side]``, a side being one term or a
+        parenthesized sum of terms; a term is ``c``, ``s``, ``s^p``,
+        ``c s^p`` or ``c*s^p`` with decimal numbers ``c``, ``p``.
+
+        Parameters
+        ----------
+        text : str
+            The expression in ``s``.
+
+        Returns
+        -------
+        FractionalTF
+            The parsed transfer function.
+        """
+        if not isinstance(text, str) or not text.strip():
+            raise ValueError(f"FractionalTF.parse: expected a non-empty string, got {text!r}")
+        num, den = _Parser(text).parse()
+        return cls(num, den)
+
+    @classmethod
+    def from_lti(cls, system) -> FractionalTF:
+        """Convert a continuous SISO python-control LTI system exactly.
+
+        Parameters
+        ----------
+        system : control.TransferFunction or control.StateSpace
+            Continuous-time SISO system.
+
+        Returns
+        -------
+        FractionalTF
+            The same system with integer orders.
+        """
+        if not isinstance(system, (ct.TransferFunction, ct.StateSpace)):
+            raise ValueError(f"FractionalTF: cannot convert {type(system).__name__}")
+        if not system.issiso() or not system.isctime(strict=True):
+            raise ValueError("FractionalTF: only continuous-time SISO systems can be converted")
+        tf = ct.tf(system)
+        b = np.atleast_1d(np.asarray(tf.num[0][0], dtype=float))
+        a = np.atleast_1d(np.asarray(tf.den[0][0], dtype=float))
+        return cls(
+            [(c, len(b) - 1 - i) for i, c in enumerate(b)],
+            [(c, len(a) - 1 - i) for i, c in enumerate(a)],
+        )
+
+    @staticmethod
+    def _coerce(other) -> FractionalTF | None:
+        if isinstance(other, FractionalTF):
+            return other
+        if isinstance(other, (int, float, np.integer, np.floating)) and not isinstance(
+            other, bool
+        ):
+            if not math.isfinite(float(other)):
+                raise ValueError(f"FractionalTF: non-finite scalar {other!r}")
+            return FractionalTF([(float(other), 0.0)], [(1.0, 0.0)])
+        if isinstance(other, (ct.TransferFunction, ct.StateSpace)):
+            return FractionalTF.from_lti(other)
+        return None
+
+    # -- evaluation -------------------------------------------------------------
+    def __call__(self, s):
+        """Evaluate H(s) on the principal branch.
+
+        Parameters
+        ----------
+        s : complex or array_like
+            Laplace variable, in rad/s.
+
+        Returns
+        -------
+        complex or numpy.ndarray
+            H(s), of the shape of ``s``.
+        """
+        z = np.asarray(s, dtype=complex)
+        out = _evaluate(self.num, z) / _evaluate(self.den, z)
+        return out[()] if out.ndim == 0 else out
+
+    def frequency_response(self, omega) -> ct.FrequencyResponseData:
+        """Exact frequency response H(jω), with (jω)^γ = ω^γ e^{iγπ/2}.
+
+        Parameters
+        ----------
+        omega : array_like
+            Positive angular frequencies, in rad/s.
+
+        Returns
+        -------
+        control.FrequencyResponseData
+            H(jω) at ``omega``.
+        """
+        w = np.atleast_1d(np.asarray(omega, dtype=float))
+        if w.ndim != 1 or not np.all(np.isfinite(w)) or np.any(w <= 0):
+            raise ValueError("FractionalTF: omega must be a 1-D array of positive finite rad/s")
+
+        def side(terms):
+            out = np.zeros(w.shape, dtype=complex)
+            for c, o in terms:
+                out += c * w**o * np.exp(0.5j * np.pi * o)
+            return out
+
+        return ct.frd(side(self.num) / side(self.den), w)
+
+    # -- algebra ----------------------------------------------------------------
+    def __mul__(self, other):
+        if isinstance(other, ct.FrequencyResponseData):
+            return ct.frd(
+                self.frequency_response(other.omega).frdata[0, 0] * other.frdata[0, 0], other.omega
+            )
+        o = self._coerce(other)
+        if o is None:
+            return NotImplemented
+        return FractionalTF(_multiply(self.num, o.num), _multiply(self.den, o.den))
+
+    __rmul__ = __mul__
+
+    def __truediv__(self, other):
+        o = self._coerce(other)
+        if o is None:
+            return NotImplemented
+        if not o.num:
+            raise ValueError("FractionalTF: division by zero")
+        return FractionalTF(_multiply(self.num, o.den), _multiply(self.den, o.num))
+
+    def __rtruediv__(self, other):
+        o = self._coerce(other)
+        if o is None:
+            return NotImplemented
+        return o / self
+
+    def __add__(self, other):
+        o = self._coerce(other)
+        if o is None:
+            return NotImplemented
+        num = _multiply(self.num, o.den) + _multiply(o.num, self.den)
+        return FractionalTF(num, _multiply(self.den, o.den))
+
+    __radd__ = __add__
+
+    def __neg__(self) -> FractionalTF:
+        return FractionalTF([(-c, o) for c, o in self.num], self.den)
+
+    def __sub__(self, other):
+        o = self._coerce(other)
+        if o is None:
+            return NotImplemented
+        return self + (-o)
+
+    def __rsub__(self, other):
+        o = self._coerce(other)
+        if o is None:
+            return NotImplemented
+        return o + (-self)
+
+    def __eq__(self, other) -> bool:
+        if not isinstance(other, FractionalTF):
+            return NotImplemented
+        return self.num == other.num and self.den == other.den
+
+    __hash__ = None
+
+    def feedback(self, other=1, sign: int = -1) -> FractionalTF:
+        """Closed loop H / (1 - sign·H·K) with K in the feedback path.
+
+        Parameters
+        ----------
+        other : FractionalTF, scalar or control LTI, optional
+            Feedback path K (default unity).
+        sign : int, optional
+            -1 for negative feedback (default), +1 for positive.
+
+        Returns
+        -------
+        FractionalTF
+            The closed loop, without cancellation.
+        """
+        if sign not in (-1, 1):
+            raise ValueError(f"FractionalTF.feedback: sign must be -1 or 1, got {sign!r}")
+        k = self._coerce(other)
+        if k is None:
+            raise ValueError(f"FractionalTF.feedback: cannot use {type(other).__name__}")
+        num = _multiply(self.num, k.den)
+        den = _multiply(self.den, k.den) + tuple(
+            (-sign * c, o) for c, o in _multiply(self.num, k.num)
+        )
+        return FractionalTF(num, den)
+
+    # -- structure ----------------------------------------------------------------
+    @property
+    def orders(self) -> tuple[float, ...]:
+        """All orders of numerator and denominator."""
+        return tuple(o for _, o in self.num + self.den)
+
+    def commensurate_order(self, tol: float = 1e-9, max_denominator: int = 1000) -> float | None:
+        """Largest q such that every order is an integer multiple of q.
+
+        Each order is written as a fraction with
+        ``Fraction(order).limit_denominator(max_denominator)``; it counts as
+        rational when that fraction is within ``tol`` of it. q is then the
+        gcd of the numerators over the lcm of the denominators.
+
+        Parameters
+        ----------
+        tol : float, optional
+            Absolute tolerance on each order.
+        max_denominator : int, optional
+            Largest denominator tried.
+
+        Returns
+        -------
+        float or None
+            q, 1.0 when every order is zero, None when an order is not
+            rational within the tolerance.
+        """
+        fractions = []
+        for o in self.orders:
+            f = Fraction(o).limit_denominator(max_denominator)
+            if abs(float(f) - o) > tol:
+                return None
+            if f != 0:
+                fractions.append(f)
+        if not fractions:
+            return 1.0
+        num = 0
+        den = 1
+        for f in fractions:
+            den = den * f.denominator // math.gcd(den, f.denominator)
+        for f in fractions:
+            num = math.gcd(num, f.numerator * (den // f.denominator))
+        return num / den
+
+    def pseudo_polynomial(self, q: float | None = None) -> np.ndarray:
+        """Denominator coefficients in λ = s^q, highest power first.
+
+        Parameters
+        ----------
+        q : float, optional
+            Commensurate order; by default :meth:`commensurate_order`.
+
+        Returns
+        -------
+        numpy.ndarray
+            Coefficients for :func:`numpy.roots`.
+        """
+        q = self._order_or_raise() if q is None else q
+        return _in_lambda(self.den, q)
+
+    def _order_or_raise(self) -> float:
+        q = self.commensurate_order()
+        if q is None:
+            raise ValueError(
+                f"FractionalTF: orders {self.orders} are not commensurate (tol 1e-9, "
+                "denominators <= 1000); Matignon's test does not apply"
+            )
+        return q
+
+    def is_stable(self) -> bool:
+        """BIBO stability of the denominator by Matignon's theorem.
+
+        With q = :meth:`commensurate_order` and P(λ) the denominator in
+        λ = s^q, stable iff every root has |arg λ_i| > q π / 2 (see
+        :func:`~pendulab.fractional.matignon.matignon_stable`). Correct for
+        negative coefficients and for q ≥ 1. Numerator–denominator
+        cancellations are not considered.
+
+        Returns
+        -------
+        bool
+            The verdict.
+
+        Raises
+        ------
+        ValueError
+            When the orders are not commensurate within ``tol = 1e-9`` with
+            denominators up to 1000: no fallback is attempted.
+        """
+        q = self._order_or_raise()
+        return matignon_stable(self.pseudo_polynomial(q), q)
+
+    # -- approximation --------------------------------------------------------------
+    def to_oustaloup(
+        self, omega_low: float, omega_high: float, order: int, refined: bool = False
+    ) -> ct.TransferFunction:
+        """Integer-order approximation by Oustaloup filters.
+
+        Each s^γ becomes s^⌊γ⌋ times the Oustaloup filter of s^(γ-⌊γ⌋)
+        (:func:`~pendulab.fractional.oustaloup.oustaloup_zpk`); integer
+        orders stay exact. Terms sharing a fractional part share one filter,
+        and the filters' common denominator is cleared exactly, so the
+        result's degree is (number of distinct fractional parts) ×
+        (2N + 1) plus the integer orders.
+
+        Parameters
+        ----------
+        omega_low, omega_high : float
+            Band of the filters, in rad/s.
+        order : int
+            N of each filter.
+        refined : bool, optional
+            Use refined Oustaloup filters.
+
+        Returns
+        -------
+        control.TransferFunction
+            The approximation.
+        """
+        groups: dict[float, tuple[np.ndarray, np.ndarray]] = {}
+        for _, o in self.num + self.den:
+            frac = round(o - math.floor(o), _ORDER_DECIMALS)
+            if frac not in (0.0, 1.0) and frac not in groups:
+                z, p, k = oustaloup_zpk(frac, omega_low, omega_high, order, refined)
+                groups[frac] = (k * np.real(np.poly(z)), np.real(np.poly(p)))
+
+        def side(terms) -> np.ndarray:
+            total = np.zeros(1)
+            for c, o in terms:
+                frac = round(o - math.floor(o), _ORDER_DECIMALS)
+                integer = math.floor(o) + (1 if frac == 1.0 else 0)
+                poly = np.zeros(integer + 1)
+                poly[0] = c
+                for f, (zeros_poly, poles_poly) in groups.items():
+                    poly = np.polymul(poly, zeros_poly if f == frac else poles_poly)
+                total = np.polyadd(total, poly)
+            return total
+
+        return ct.tf(side(self.num), side(self.den))
+
+    # -- time responses -------------------------------------------------------------
+    def _response(self, T, kind: str) -> ct.TimeResponseData:
+        t = np.asarray(T, dtype=float)
+        if t.ndim != 1 or t.size < 2 or not np.all(np.isfinite(t)) or t[0] != 0:
+            raise ValueError("FractionalTF: T must be a 1-D time grid starting at 0 s")
+        steps = np.diff(t)
+        if np.any(steps <= 0) or np.ptp(steps) > 1e-9 * t[-1]:
+            raise ValueError("FractionalTF: T must be uniform and increasing")
+        q = self._order_or_raise()
+        num, den = _in_lambda(self.num, q), _in_lambda(self.den, q)
+        if kind == "step":
+            y, u = commensurate_step(num, den, q, t), np.ones_like(t)
+        else:
+            y, u = commensurate_impulse(num, den, q, t), np.zeros_like(t)
+        return ct.TimeResponseData(t, y, inputs=u, issiso=True, title=f"{kind} response")
+
+    def step_response(self, T) -> ct.TimeResponseData:
+        """Exact step response for commensurate orders (zero initial conditions).
+
+        Mittag-Leffler expansion of the partial fractions in λ = s^q
+        (:func:`~pendulab.fractional.commensurate_response.commensurate_step`):
+        no time stepping, accuracy that of the Mittag-Leffler function.
+        Repeated roots in λ and incommensurate orders raise ValueError.
+
+        Parameters
+        ----------
+        T : array_like
+            Uniform time grid starting at 0, in s.
+
+        Returns
+        -------
+        control.TimeResponseData
+            Output y(t) for the unit step input.
+        """
+        return self._response(T, "step")
+
+    def impulse_response(self, T) -> ct.TimeResponseData:
+        """Exact impulse response for commensurate orders (see :meth:`step_response`).
+
+        Parameters
+        ----------
+        T : array_like
+            Uniform time grid starting at 0, in s.
+
+        Returns
+        -------
+        control.TimeResponseData
+            Output h(t); at t = 0 its limit (inf for a t^(a-1) singularity, a < 1).
+        """
+        return self._response(T, "impulse")
+
+    # -- display ------------------------------------------------------------------
+    def __str__(self) -> str:
+        num = _poly_str(self.num, latex=False)
+        den = _poly_str(self.den, latex=False)
+        if len(self.num) > 1:
+            num = f"({num})"
+        if self.den == ((1.0, 0.0),):
+            return num
+        return f"{num}/({den})" if len(self.den) > 1 else f"{num}/{den}"
+
+    def __repr__(self) -> str:
+        return f"FractionalTF: {self}"
+
+    def _repr_latex_(self) -> str:
+        return (
+            rf"$\frac{{{_poly_str(self.num, latex=True)}}}"
+            rf"{{{_poly_str(self.den, latex=True)}}}$"
+        )
