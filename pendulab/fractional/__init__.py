@@ -11,10 +11,13 @@
   approximations of ``s^gamma`` as python-control transfer functions;
 * :mod:`~pendulab.fractional.matignon`: Matignon's stability test in ``lambda = s^q``;
 * :mod:`~pendulab.fractional.commensurate_response`: step and impulse responses of
-  commensurate systems, exactly, by Mittag-Leffler partial fractions.
+  commensurate systems, exactly, by Mittag-Leffler partial fractions;
+* :mod:`~pendulab.fractional.forced_response`: the exact response to a
+  zero-order-hold input, as a sum of delayed step responses.
 """
 
 from .commensurate_response import commensurate_impulse, commensurate_step
+from .forced_response import zoh_forced_response
 from .matignon import MATIGNON_MARGIN, matignon_stable, pseudo_polynomial_roots
 from .mittag_leffler import mittag_leffler
 from .operators import (
@@ -44,4 +47,5 @@ __all__ = [
     "grunwald_letnikov_weights",
     "mittag_leffler",
     "riemann_liouville",
+    "zoh_forced_response",
 ]

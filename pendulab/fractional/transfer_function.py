@@ -17,6 +17,7 @@ import control as ct
 import numpy as np
 
 from .commensurate_response import commensurate_impulse, commensurate_step
+from .forced_response import zoh_forced_response
 from .matignon import matignon_stable
 from .oustaloup import oustaloup_zpk
 
@@ -617,6 +618,37 @@ class FractionalTF:
             Output h(t); at t = 0 its limit (inf for a t^(a-1) singularity, a < 1).
         """
         return self._response(T, "impulse")
+
+    def forced_response(self, T, U, hold: str = "zoh") -> ct.TimeResponseData:
+        """Exact response at the samples to a zero-order-hold input (zero initial conditions).
+
+        The input holds ``U[k]`` on [T[k], T[k+1]); the output is
+        y_n = Σ_k (U_k - U_{k-1}) s(t_n - t_k), s the exact
+        :meth:`step_response`, by zero-padded FFT convolution in O(N log N)
+        (:func:`~pendulab.fractional.forced_response.zoh_forced_response`).
+
+        Parameters
+        ----------
+        T : array_like
+            Uniform time grid starting at 0, in s.
+        U : array_like
+            Input samples at ``T`` (same length), held between samples.
+        hold : {"zoh"}, optional
+            Inter-sample behaviour of the input; only zero-order hold.
+
+        Returns
+        -------
+        control.TimeResponseData
+            Output y(T) for the held input ``U``.
+        """
+        if hold != "zoh":
+            raise ValueError(f"FractionalTF.forced_response: hold must be 'zoh', got {hold!r}")
+        u = np.asarray(U, dtype=float)
+        if u.shape != np.shape(T) or not np.all(np.isfinite(u)):
+            raise ValueError("FractionalTF.forced_response: U must be finite, shaped like T")
+        step = self._response(T, "step")
+        y = zoh_forced_response(step.outputs, u)
+        return ct.TimeResponseData(step.time, y, inputs=u, issiso=True, title="forced response")
 
     # -- display ------------------------------------------------------------------
     def __str__(self) -> str:
