@@ -619,7 +619,7 @@ class FractionalTF:
         """
         return self._response(T, "impulse")
 
-    def forced_response(self, T, U, hold: str = "zoh") -> ct.TimeResponseData:
+    def forced_response(self, T, U, hold: str = "zoh", method: str = "fft") -> ct.TimeResponseData:
         """Exact response at the samples to a zero-order-hold input (zero initial conditions).
 
         The input holds ``U[k]`` on [T[k], T[k+1]); the output is
@@ -635,6 +635,10 @@ class FractionalTF:
             Input samples at ``T`` (same length), held between samples.
         hold : {"zoh"}, optional
             Inter-sample behaviour of the input; only zero-order hold.
+        method : {"fft", "direct"}, optional
+            The convolution; ``"direct"`` (O(N²)) keeps the relative accuracy of
+            a strongly growing (unstable) response, whose FFT rounding scales
+            with its largest value.
 
         Returns
         -------
@@ -647,7 +651,7 @@ class FractionalTF:
         if u.shape != np.shape(T) or not np.all(np.isfinite(u)):
             raise ValueError("FractionalTF.forced_response: U must be finite, shaped like T")
         step = self._response(T, "step")
-        y = zoh_forced_response(step.outputs, u)
+        y = zoh_forced_response(step.outputs, u, method=method)
         return ct.TimeResponseData(step.time, y, inputs=u, issiso=True, title="forced response")
 
     # -- display ------------------------------------------------------------------

@@ -107,3 +107,18 @@ def test_bad_hold_and_method_raise():
         zoh_forced_response(np.ones(3), np.ones(3), method="sum")
     with pytest.raises(ValueError, match="not finite"):
         zoh_forced_response(np.array([0.0, np.inf]), np.ones(2))
+
+
+def test_direct_convolution_keeps_an_unstable_response_accurate():
+    # 1/(s - 1) on [0, 20] s grows like e^t: FFT rounding (about 1e-7 absolute at the start,
+    # measured) scales with the largest value; direct convolution matches python-control's ZOH
+    # discretization to 2e-13 relative (measured), bound 6e-13.
+    h = 0.01
+    T = np.arange(0.0, 20.0 + h / 2, h)
+    U = np.sin(T)
+    G = FractionalTF.from_lti(ct.tf([1.0], [1.0, -1.0]))
+    direct = G.forced_response(T, U, method="direct").outputs
+    reference = ct.forced_response(ct.sample_system(ct.tf([1.0], [1.0, -1.0]), h, "zoh"), T, U)
+    expected = np.asarray(reference.outputs)
+    inside = np.abs(expected) > 1e-6
+    assert np.max(np.abs(direct[inside] - expected[inside]) / np.abs(expected[inside])) < 6e-13
