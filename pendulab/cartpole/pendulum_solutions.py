@@ -18,6 +18,8 @@ from functools import lru_cache
 import numpy as np
 import sympy as sp
 
+from .pendulum_physics import _positive
+
 __all__ = [
     "SOLUTION_SYMBOLS",
     "pendulum_solution",
@@ -84,13 +86,6 @@ def damped_frequency_symbolic() -> sp.Eq:
     """
     roots = sp.solve(sp.Eq(_omega0**2, _omega_d**2 + _gamma**2 / 4), _omega_d)
     return sp.Eq(_omega_d, roots[0])
-
-
-def _positive(name: str, value: float) -> float:
-    value = float(value)
-    if not math.isfinite(value) or value <= 0:
-        raise ValueError(f"{name} must be a positive finite number, got {value}")
-    return value
 
 
 def thesis_damped_frequency(omega0: float, damping: float) -> float:

@@ -19,13 +19,10 @@ import control as ct
 import numpy as np
 
 from . import thesis_model
-from .values import THESIS, ConsistencyCheck, PublishedClaim, PublishedValue
+from .thesis_model import _claim, _thesis
+from .values import ConsistencyCheck, PublishedClaim, PublishedValue
 
 __all__ = ["VALUES", "CLAIMS", "consistency_checks", "closed_loop_transfer_function"]
-
-
-def _thesis(key, value, unit, section, description, tolerance=0.05, **extra) -> PublishedValue:
-    return PublishedValue(key, value, unit, THESIS, section, description, tolerance, **extra)
 
 
 _ENTRIES = [
@@ -198,10 +195,6 @@ _ENTRIES = [
 
 #: Every number of the thesis' §3.3–3.4 and of its §8 pulse, by key.
 VALUES: dict[str, PublishedValue] = {entry.key: entry for entry in _ENTRIES}
-
-
-def _claim(key: str, section: str, text: str) -> PublishedClaim:
-    return PublishedClaim(key, THESIS, section, text)
 
 
 _CLAIMS = [
