@@ -11,7 +11,7 @@ published numbers, which is how the documents' internal errors are found.
 * :mod:`~pendulab.published.tables`: the book's published-vs-reproduced tables.
 """
 
-from . import thesis_model, thesis_pid
+from . import thesis_calculus, thesis_model, thesis_pid, thesis_systems
 from .lab_report import consistency_checks
 from .lab_report import state_space as lab_report_state_space
 from .lab_report import transfer_function as lab_report_transfer_function
@@ -67,8 +67,9 @@ def consistency_table(
         Keep only checks of values from sections starting with this, e.g. ``"§2.3"``.
     document : str, default LAB_REPORT
         :data:`LAB_REPORT` (:func:`consistency_checks`) or :data:`THESIS` (the
-        checks of :mod:`~pendulab.published.thesis_model` and
-        :mod:`~pendulab.published.thesis_pid`).
+        checks of :mod:`~pendulab.published.thesis_model`,
+        :mod:`~pendulab.published.thesis_pid`, :mod:`~pendulab.published.thesis_calculus`
+        and :mod:`~pendulab.published.thesis_systems`).
     label : str, optional
         MyST target name.
     caption : str
@@ -81,7 +82,12 @@ def consistency_table(
     if document == LAB_REPORT:
         checks = consistency_checks(section)
     elif document == THESIS:
-        checks = thesis_model.consistency_checks(section) + thesis_pid.consistency_checks(section)
+        checks = [
+            *thesis_model.consistency_checks(section),
+            *thesis_pid.consistency_checks(section),
+            *thesis_calculus.consistency_checks(section),
+            *thesis_systems.consistency_checks(section),
+        ]
     else:
         raise ValueError(f"unknown document {document!r}; expected {LAB_REPORT!r} or {THESIS!r}")
     return _consistency_table(checks, label=label, caption=caption)

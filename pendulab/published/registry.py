@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from . import lab_report, thesis_model, thesis_pid
+from . import lab_report, thesis_calculus, thesis_model, thesis_pid, thesis_systems
 from .values import PublishedClaim, PublishedValue
 
 __all__ = ["VALUES", "CLAIMS", "get", "value"]
@@ -12,6 +12,8 @@ VALUES: dict[str, PublishedValue] = {
     **lab_report.VALUES,
     **thesis_model.VALUES,
     **thesis_pid.VALUES,
+    **thesis_calculus.VALUES,
+    **thesis_systems.VALUES,
 }
 
 #: Every published claim, by key.
@@ -19,6 +21,8 @@ CLAIMS: dict[str, PublishedClaim] = {
     **lab_report.CLAIMS,
     **thesis_model.CLAIMS,
     **thesis_pid.CLAIMS,
+    **thesis_calculus.CLAIMS,
+    **thesis_systems.CLAIMS,
 }
 
 

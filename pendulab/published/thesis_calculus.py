@@ -1,0 +1,33 @@
+"""What the thesis publishes about fractional calculus (§4) and fractional control actions (§6.1).
+
+Filled in with chapter 8. Keys start with ``calculus.`` (§4.1–4.3), ``oustaloup.``
+(§4.4) or ``action.`` (§6.1).
+"""
+
+from __future__ import annotations
+
+from .values import ConsistencyCheck, PublishedClaim, PublishedValue
+
+__all__ = ["VALUES", "CLAIMS", "consistency_checks"]
+
+#: Every published value of these sections, by key.
+VALUES: dict[str, PublishedValue] = {}
+
+#: Every published claim of these sections, by key.
+CLAIMS: dict[str, PublishedClaim] = {}
+
+
+def consistency_checks(section: str | None = None) -> list[ConsistencyCheck]:
+    """The printed numbers of these sections recomputed from the thesis' other printed numbers.
+
+    Parameters
+    ----------
+    section : str, optional
+        Keep only checks of values from sections starting with this, e.g. ``"§4.3"``.
+
+    Returns
+    -------
+    list of ConsistencyCheck
+        In the order of the thesis.
+    """
+    return []
