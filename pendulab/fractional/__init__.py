@@ -13,11 +13,19 @@
 * :mod:`~pendulab.fractional.commensurate_response`: step and impulse responses of
   commensurate systems, exactly, by Mittag-Leffler partial fractions;
 * :mod:`~pendulab.fractional.forced_response`: the exact response to a
-  zero-order-hold input, as a sum of delayed step responses.
+  zero-order-hold input, as a sum of delayed step responses;
+* :mod:`~pendulab.fractional.laplace_inversion`: exact inverse Laplace
+  transforms for any real orders (poles on the principal sheet, counted by
+  the argument principle, plus the Hankel integral along the cut);
+* :mod:`~pendulab.fractional.fode`: linear fractional differential equations
+  with Caputo initial conditions;
+* :mod:`~pendulab.fractional.expression`: the text form ``"1/(s^0.5 + 1)"``.
 """
 
 from .commensurate_response import commensurate_impulse, commensurate_step
+from .fode import solve_fode
 from .forced_response import zoh_forced_response
+from .laplace_inversion import inverse_laplace, pole_region_stable, principal_poles
 from .matignon import MATIGNON_MARGIN, matignon_stable, pseudo_polynomial_roots
 from .mittag_leffler import mittag_leffler
 from .operators import (
@@ -48,4 +56,8 @@ __all__ = [
     "mittag_leffler",
     "riemann_liouville",
     "zoh_forced_response",
+    "inverse_laplace",
+    "pole_region_stable",
+    "principal_poles",
+    "solve_fode",
 ]

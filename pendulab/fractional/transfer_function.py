@@ -10,14 +10,15 @@ stability by Matignon's theorem and approximates them by Oustaloup filters.
 from __future__ import annotations
 
 import math
-import re
 from fractions import Fraction
 
 import control as ct
 import numpy as np
 
 from .commensurate_response import commensurate_impulse, commensurate_step
+from .expression import parse_terms
 from .forced_response import zoh_forced_response
+from .laplace_inversion import inverse_laplace, pole_region_stable, principal_poles
 from .matignon import matignon_stable
 from .oustaloup import oustaloup_zpk
 
@@ -25,10 +26,8 @@ __all__ = ["FractionalTF"]
 
 _ORDER_DECIMALS = 12  # orders equal to 12 decimals are merged into one term
 _MAX_LAMBDA_DEGREE = 2000
-
-_TOKEN = re.compile(
-    r"\s*(?:(?P<num>(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)|(?P<op>[()+\-*/^])|(?P<s>s))"
-)
+_MATIGNON_DEGREE = 200  # largest degree in λ = s^q for Matignon's test
+_ML_DEGREE = 40  # largest degree in λ for the Mittag-Leffler partial fractions
 
 
 def _normalize(terms) -> tuple[tuple[float, float], ...]:
@@ -111,99 +110,6 @@ def _poly_str(terms, latex: bool) -> str:
     return "".join(parts)
 
 
-class _Parser:
-    def __init__(self, text: str):
-        self.text = text
-        self.tokens: list[tuple[str, str, int]] = []
-        pos = 0
-        stripped = text.rstrip()
-        while pos < len(stripped):
-            m = _TOKEN.match(stripped, pos)
-            if not m or m.end() == pos:
-                bad = re.match(r"\s*([A-Za-z_]\w*|\S)", stripped[pos:]).group(1)
-                raise ValueError(f"FractionalTF.parse: unexpected token {bad!r} in {text!r}")
-            kind = m.lastgroup
-            self.tokens.append((kind, m.group(kind), m.start(kind)))
-            pos = m.end()
-        self.i = 0
-
-    def peek(self) -> tuple[str, str, int] | None:
-        return self.tokens[self.i] if self.i < len(self.tokens) else None
-
-    def fail(self, what: str):
-        tok = self.peek()
-        found = "end of input" if tok is None else repr(tok[1])
-        raise ValueError(f"FractionalTF.parse: expected {what}, found {found} in {self.text!r}")
-
-    def take(self, value: str) -> bool:
-        tok = self.peek()
-        if tok is not None and tok[1] == value:
-            self.i += 1
-            return True
-        return False
-
-    def number(self) -> float:
-        tok = self.peek()
-        if tok is None or tok[0] != "num":
-            self.fail("a number")
-        self.i += 1
-        return float(tok[1])
-
-    def term(self) -> tuple[float, float]:
-        tok = self.peek()
-        coefficient = 1.0
-        if tok is not None and tok[0] == "num":
-            coefficient = self.number()
-            self.take("*")
-            tok = self.peek()
-            if tok is None or tok[0] != "s":
-                return coefficient, 0.0
-        if tok is None or tok[0] != "s":
-            self.fail("a number or 's'")
-        self.i += 1
-        order = 1.0
-        if self.take("^"):
-            order = self.number()
-        return coefficient, order
-
-    def polynomial(self) -> list[tuple[float, float]]:
-        sign = -1.0 if self.take("-") else 1.0
-        if sign > 0:
-            self.take("+")
-        terms = []
-        while True:
-            c, o = self.term()
-            terms.append((sign * c, o))
-            if self.take("+"):
-                sign = 1.0
-            elif self.take("-"):
-                sign = -1.0
-            else:
-                return terms
-
-    def side(self) -> list[tuple[float, float]]:
-        if self.take("("):
-            terms = self.polynomial()
-            if not self.take(")"):
-                self.fail("')'")
-            return terms
-        start = self.i
-        terms = self.polynomial()
-        if len(terms) > 1 and self.peek() is not None:
-            self.i = start
-            self.fail("a single term or a parenthesized sum before '/'")
-        return terms
-
-    def parse(self):
-        num = self.side()
-        den = [(1.0, 0.0)]
-        if self.take("/"):
-            den = self.side()
-        if self.peek() is not None:
-            self.fail("end of input")
-        return num, den
-
-
 class FractionalTF:
     r"""A SISO fractional-order transfer function.
 
@@ -258,7 +164,7 @@ class FractionalTF:
         """
         if not isinstance(text, str) or not text.strip():
             raise ValueError(f"FractionalTF.parse: expected a non-empty string, got {text!r}")
-        num, den = _Parser(text).parse()
+        num, den = parse_terms(text)
         return cls(num, den)
 
     @classmethod
@@ -497,28 +403,62 @@ class FractionalTF:
             )
         return q
 
-    def is_stable(self) -> bool:
-        """BIBO stability of the denominator by Matignon's theorem.
+    def _matignon_order(self) -> float | None:
+        """The order q for Matignon's test, None when not commensurate or of too high degree."""
+        q = self.commensurate_order()
+        if q is None or max(o for _, o in self.den) / q > _MATIGNON_DEGREE:
+            return None
+        return q
 
-        With q = :meth:`commensurate_order` and P(λ) the denominator in
-        λ = s^q, stable iff every root has |arg λ_i| > q π / 2 (see
-        :func:`~pendulab.fractional.matignon.matignon_stable`). Correct for
-        negative coefficients and for q ≥ 1. Numerator–denominator
+    def stability_method(self) -> str:
+        """Which test :meth:`is_stable` applies: ``"matignon"`` or ``"principal-sheet poles"``.
+
+        Returns
+        -------
+        str
+            ``"matignon"`` when the orders are commensurate (tolerance 1e-9,
+            denominators up to 1000) with degree at most 200 in λ = s^q;
+            otherwise ``"principal-sheet poles"``.
+        """
+        return "matignon" if self._matignon_order() is not None else "principal-sheet poles"
+
+    def is_stable(self) -> bool:
+        """BIBO stability of the denominator, by Matignon's theorem or by the poles in s.
+
+        Commensurate orders (see :meth:`stability_method`): with P(λ) the
+        denominator in λ = s^q, stable iff every root has |arg λ_i| > q π / 2
+        (:func:`~pendulab.fractional.matignon.matignon_stable`), which is
+        correct for negative coefficients and for q ≥ 1. Otherwise the zeros
+        of the denominator on the principal sheet are found and counted by
+        the argument principle
+        (:func:`~pendulab.fractional.laplace_inversion.pole_region_stable`):
+        stable iff all have Re s < 0 and there is a zero-order term. The two
+        tests agree wherever both apply (tested). Numerator–denominator
         cancellations are not considered.
 
         Returns
         -------
         bool
             The verdict.
-
-        Raises
-        ------
-        ValueError
-            When the orders are not commensurate within ``tol = 1e-9`` with
-            denominators up to 1000: no fallback is attempted.
         """
-        q = self._order_or_raise()
+        q = self._matignon_order()
+        if q is None:
+            return pole_region_stable(self.den)
         return matignon_stable(self.pseudo_polynomial(q), q)
+
+    def poles(self) -> np.ndarray:
+        """Poles on the principal sheet (−π < arg s < π): the zeros of the denominator, s ≠ 0.
+
+        Returns
+        -------
+        numpy.ndarray
+            Complex poles (rad/s), largest real part first; for integer
+            orders, every root of the denominator polynomial.
+        """
+        if all(float(o).is_integer() for _, o in self.den):
+            roots = np.roots(_in_lambda(self.den, 1.0)).astype(complex)
+            return roots[np.argsort(-roots.real, kind="stable")]
+        return principal_poles(self.den)
 
     # -- approximation --------------------------------------------------------------
     def to_oustaloup(
@@ -576,21 +516,34 @@ class FractionalTF:
         steps = np.diff(t)
         if np.any(steps <= 0) or np.ptp(steps) > 1e-9 * t[-1]:
             raise ValueError("FractionalTF: T must be uniform and increasing")
-        q = self._order_or_raise()
-        num, den = _in_lambda(self.num, q), _in_lambda(self.den, q)
-        if kind == "step":
-            y, u = commensurate_step(num, den, q, t), np.ones_like(t)
-        else:
-            y, u = commensurate_impulse(num, den, q, t), np.zeros_like(t)
+        y = None
+        q = self.commensurate_order()
+        if q is not None and max(o for _, o in self.den) / q <= _ML_DEGREE:
+            num, den = _in_lambda(self.num, q), _in_lambda(self.den, q)
+            expand = commensurate_step if kind == "step" else commensurate_impulse
+            try:
+                y = expand(num, den, q, t)
+            except ValueError as error:  # repeated roots: the Laplace route handles them
+                if "repeated" not in str(error):
+                    raise
+        if y is None:
+            shift = 1.0 if kind == "step" else 0.0
+            y = inverse_laplace(self.num, [(c, o + shift) for c, o in self.den], t)
+        u = np.ones_like(t) if kind == "step" else np.zeros_like(t)
         return ct.TimeResponseData(t, y, inputs=u, issiso=True, title=f"{kind} response")
 
     def step_response(self, T) -> ct.TimeResponseData:
-        """Exact step response for commensurate orders (zero initial conditions).
+        """Exact step response, any real orders (zero initial conditions).
 
-        Mittag-Leffler expansion of the partial fractions in λ = s^q
-        (:func:`~pendulab.fractional.commensurate_response.commensurate_step`):
-        no time stepping, accuracy that of the Mittag-Leffler function.
-        Repeated roots in λ and incommensurate orders raise ValueError.
+        No time stepping. Commensurate orders with simple roots and degree
+        at most 40 in λ = s^q: the Mittag-Leffler expansion of the partial
+        fractions in λ
+        (:func:`~pendulab.fractional.commensurate_response.commensurate_step`).
+        Otherwise (incommensurate orders, repeated roots, high degree): the
+        inverse Laplace transform of H(s)/s by its poles on the principal
+        sheet and the Hankel integral along the cut
+        (:func:`~pendulab.fractional.laplace_inversion.inverse_laplace`).
+        Both are accurate to about 1e-12; unstable systems grow as they must.
 
         Parameters
         ----------
@@ -605,7 +558,7 @@ class FractionalTF:
         return self._response(T, "step")
 
     def impulse_response(self, T) -> ct.TimeResponseData:
-        """Exact impulse response for commensurate orders (see :meth:`step_response`).
+        """Exact impulse response, any real orders (methods of :meth:`step_response`).
 
         Parameters
         ----------

@@ -99,11 +99,20 @@ def test_frequency_response_against_hand_evaluation():
     assert value == pytest.approx(num / den, rel=1e-14)  # measured 1e-16
 
 
-def test_incommensurate_orders_raise():
-    system = FractionalTF([(1.0, 0.0)], [(1.0, np.sqrt(2)), (1.0, 0.0)])
-    assert system.commensurate_order() is None
-    with pytest.raises(ValueError, match="not commensurate"):
-        system.is_stable()
+def test_incommensurate_orders_are_decided_by_the_poles_on_the_principal_sheet():
+    # s^√2 = -1 has the roots s = exp(±iπ/√2), |arg s| = 127.3° > 90°: stable. With the order
+    # 2 + √2/10, |arg s| = π/2.141 = 84.1° < 90°: unstable.
+    stable = FractionalTF([(1.0, 0.0)], [(1.0, np.sqrt(2)), (1.0, 0.0)])
+    unstable = FractionalTF([(1.0, 0.0)], [(1.0, 2 + np.sqrt(2) / 10), (1.0, 0.0)])
+    for system, verdict in ((stable, True), (unstable, False)):
+        assert system.commensurate_order() is None
+        assert system.stability_method() == "principal-sheet poles"
+        assert system.is_stable() is verdict
+    order = np.sqrt(2)
+    expected = np.exp(1j * np.pi / order * np.array([1, -1]))
+    assert np.sort_complex(stable.poles()) == pytest.approx(
+        np.sort_complex(expected), abs=5e-13
+    )  # measured 1.5e-13
 
 
 @pytest.mark.parametrize("args", [([1, 1], 0.0), ([1, 1], -0.5), ([0, 0], 0.5), ([], 0.5)])
