@@ -676,3 +676,25 @@ def test_reference_lines_are_black_and_told_apart_by_their_dashes(no_warnings):
     assert {line.get_color() for line in references} == {plotting.COLORS["reference"]}
     vertical = [line for line in references if line.get_label() in ("a", "b", "c")]
     assert len({str(line.get_linestyle()) for line in vertical}) == 3
+
+
+# ======================================================================== plot_nyquist
+def test_plot_nyquist_draws_both_halves_and_the_critical_point(no_warnings):
+    w = np.logspace(-2, 2, 300)
+    loop = 2 / (1j * w + 1) ** 2
+    fig = plotting.plot_nyquist({"L": loop})
+    draw(fig)
+    (ax,) = fig.axes
+    lines = ax.get_lines()
+    # ω ≥ 0, its mirror, the critical point, two axes.
+    np.testing.assert_allclose(lines[0].get_xdata(), loop.real, rtol=1e-15)
+    np.testing.assert_allclose(lines[1].get_ydata(), -loop.imag, rtol=1e-15)
+    assert lines[1].get_linestyle() == ":"
+    assert (lines[2].get_xdata()[0], lines[2].get_ydata()[0]) == (-1.0, 0.0)
+    assert legend_labels(ax.get_legend()) == ["L", "−1"]
+    assert_legend_outside(fig, ax)
+
+
+def test_plot_nyquist_refuses_a_non_finite_response():
+    with pytest.raises(ValueError, match="'bad'"):
+        plotting.plot_nyquist({"bad": np.array([1.0, np.inf])})

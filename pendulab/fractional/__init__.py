@@ -19,12 +19,15 @@
   the argument principle, plus the Hankel integral along the cut);
 * :mod:`~pendulab.fractional.fode`: linear fractional differential equations
   with Caputo initial conditions;
-* :mod:`~pendulab.fractional.expression`: the text form ``"1/(s^0.5 + 1)"``.
+* :mod:`~pendulab.fractional.expression`: the text form ``"1/(s^0.5 + 1)"``;
+* :mod:`~pendulab.fractional.frequency_plots`: Bode and Nyquist plots in the
+  book's style, exact responses beside python-control ones.
 """
 
 from .commensurate_response import commensurate_impulse, commensurate_step
 from .fode import solve_fode
 from .forced_response import zoh_forced_response
+from .frequency_plots import bode_plot, nyquist_plot
 from .laplace_inversion import inverse_laplace, pole_region_stable, principal_poles
 from .matignon import MATIGNON_MARGIN, matignon_stable, pseudo_polynomial_roots
 from .mittag_leffler import mittag_leffler
@@ -60,4 +63,6 @@ __all__ = [
     "pole_region_stable",
     "principal_poles",
     "solve_fode",
+    "bode_plot",
+    "nyquist_plot",
 ]

@@ -6,11 +6,11 @@ Plot functions take numbers (arrays, models) and return the matplotlib
 * :mod:`~pendulab.plotting.style`: the style, the colours and :func:`figure`;
 * :mod:`~pendulab.plotting.time_responses`: signals against time;
 * :mod:`~pendulab.plotting.sweeps`: curves against a parameter;
-* :mod:`~pendulab.plotting.frequency`: Bode diagrams;
+* :mod:`~pendulab.plotting.frequency`: Bode diagrams and Nyquist plots;
 * :mod:`~pendulab.plotting.root_locus`: root loci.
 """
 
-from .frequency import plot_bode
+from .frequency import plot_bode, plot_nyquist
 from .root_locus import plot_root_locus
 from .style import COLORS, CURVE_COLORS, LEGEND_OUTSIDE, STYLE, figure, use_style
 from .sweeps import plot_local_damping, plot_noise_sensitivity, plot_parameter_sweep, plot_xy
@@ -31,5 +31,6 @@ __all__ = [
     "plot_xy",
     "plot_parameter_sweep",
     "plot_bode",
+    "plot_nyquist",
     "plot_root_locus",
 ]

@@ -1,4 +1,4 @@
-"""Bode diagrams: magnitude in dB and phase in degrees against frequency (rad/s)."""
+"""Bode diagrams (magnitude in dB and phase in degrees against frequency) and Nyquist plots."""
 
 from __future__ import annotations
 
@@ -8,6 +8,7 @@ from .style import COLORS, CURVE_COLORS, LEGEND_OUTSIDE, figure
 
 __all__ = [
     "plot_bode",
+    "plot_nyquist",
 ]
 
 
@@ -82,4 +83,50 @@ def plot_bode(
     bottom.set_ylabel(rf"phase $\angle {name}(j\omega)$ (°)")
     bottom.set_xlabel(r"frequency $\omega$ (rad/s)")
     top.legend(**LEGEND_OUTSIDE)
+    return fig
+
+
+def plot_nyquist(responses: dict, *, name: str = "L", critical_point: bool = True):
+    """Nyquist plots of several frequency responses, with their mirror images; returns the figure.
+
+    Each response is drawn for ω ≥ 0 (solid, with an arrow in the direction
+    of increasing ω) and its complex conjugate, the image of ω ≤ 0 (dotted,
+    same colour).
+
+    Parameters
+    ----------
+    responses : dict
+        ``label -> complex response`` on increasing frequencies ω ≥ 0 (rad/s).
+    name : str, default "L"
+        The function's name in the axis labels.
+    critical_point : bool, default True
+        Mark −1 + 0j, the point that a loop gain's plot must not encircle.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Real part against imaginary part, on equal axes.
+    """
+    fig, ax = figure(figsize=(6.0, 5.0))
+    for color, (label, response) in zip(CURVE_COLORS, responses.items(), strict=False):
+        response = np.asarray(response, complex)
+        if response.ndim != 1 or response.size < 2 or not np.all(np.isfinite(response)):
+            raise ValueError(f"plot_nyquist: response {label!r} must be 1-D, finite, >= 2 points")
+        ax.plot(response.real, response.imag, color=color, label=label)
+        ax.plot(response.real, -response.imag, color=color, ls=":")
+        k = response.size // 2
+        ax.annotate(
+            "",
+            xy=(response.real[k + 1], response.imag[k + 1]),
+            xytext=(response.real[k], response.imag[k]),
+            arrowprops={"arrowstyle": "->", "color": color},
+        )
+    if critical_point:
+        ax.plot([-1.0], [0.0], "+", color=COLORS["reference"], ms=10, mew=1.5, label="−1")
+    ax.axhline(0.0, color=COLORS["reference"], lw=0.6)
+    ax.axvline(0.0, color=COLORS["reference"], lw=0.6)
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel(rf"$\mathrm{{Re}}\,{name}(j\omega)$")
+    ax.set_ylabel(rf"$\mathrm{{Im}}\,{name}(j\omega)$")
+    ax.legend(**LEGEND_OUTSIDE)
     return fig
