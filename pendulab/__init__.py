@@ -11,7 +11,7 @@ checks it):
    :mod:`~pendulab.published`;
 2. generic methods: :mod:`pendulab.identification`,
    :mod:`pendulab.simulation`, :mod:`pendulab.design` (root-locus PID design)
-   (and, later, ``pendulab.fractional``);
+   and :mod:`pendulab.fractional` (fractional calculus and fractional-order systems);
 3. one subpackage per physical system: :mod:`pendulab.servo_pendulum`
    (the lab report) and :mod:`pendulab.cartpole` (the thesis);
 4. :mod:`pendulab.cli` on top.
