@@ -164,25 +164,34 @@ def _pendulum_model(tau, sigma, wd, a, b, c, kappa=1.0):
     # Squared amplitude y = a^2 obeys y' = -2 sigma y (1 + y/16) (the viscous
     # decay of a pendulum's fundamental, from its energy balance):
     # y = r2 u^2 / d with d = 1 + r2 (1 - u^2) / 16, and int_0^tau y = 8 ln(d) / sigma.
-    growth = -np.expm1(-2.0 * sigma * tau)
+    growth = -np.expm1(-2.0 * sigma * tau)  # 1 - u^2, accurate for small sigma tau
     d = 1.0 + _C2 * r2 * growth
     integral_y = np.log1p(_C2 * r2 * growth) / (2.0 * _C2 * sigma)
-    integral_y2 = r2 * r2 * (-np.expm1(-4.0 * sigma * tau)) / (4.0 * sigma)
+    # 1 - u^4 = growth (2 - growth), without a second expm1
+    integral_y2 = r2 * r2 * growth * (2.0 - growth) / (4.0 * sigma)
     psi = wd * (tau - kappa * _C2 * integral_y + kappa**2 * _C4 * integral_y2)
     scale = u / np.sqrt(d)
     cos1, sin1 = np.cos(psi), np.sin(psi)
-    # (A + jB)^3 = P + jQ: the third harmonic's coefficients at t0.
+    # (A + jB)^3 = P + jQ: the third harmonic's coefficients at t0; cos 3psi and sin 3psi by
+    # the triple-angle formulas.
     p = a**3 - 3.0 * a * b * b
     q = 3.0 * a * a * b - b**3
-    harmonic = -_C3 * scale**3 * (p * np.cos(3.0 * psi) + q * np.sin(3.0 * psi))
+    cos3 = cos1 * (4.0 * cos1 * cos1 - 3.0)
+    sin3 = sin1 * (3.0 - 4.0 * sin1 * sin1)
+    harmonic = -_C3 * scale**3 * (p * cos3 + q * sin3)
     return scale * (a * cos1 + b * sin1) + harmonic + c
 
 
-def _jacobian(tau, params, kappa=1.0):
-    """Central-difference Jacobian (n, 5) of :func:`_pendulum_model` and ``dx/dkappa`` (n,)."""
+def _jacobian(tau, params, kappa: float | None = 1.0):
+    """Jacobian (n, 5) of :func:`_pendulum_model` and ``dx/dkappa`` (n,).
+
+    Central differences for sigma, omega_d, a and b; the offset c enters
+    linearly (its column is 1). ``kappa=None`` skips ``dx/dkappa`` (returns
+    None in its place), which the fit's iterations do not need.
+    """
     params = np.asarray(params, float)
     columns = []
-    for k in range(5):
+    for k in range(4):
         h = 1e-6 * max(abs(params[k]), 1e-3)
         step = np.zeros(5)
         step[k] = h
@@ -190,6 +199,9 @@ def _jacobian(tau, params, kappa=1.0):
             (_pendulum_model(tau, *(params + step)) - _pendulum_model(tau, *(params - step)))
             / (2.0 * h)
         )
+    columns.append(np.ones_like(tau))
+    if kappa is None:
+        return np.column_stack(columns), None
     h = 1e-4
     d_kappa = (
         _pendulum_model(tau, *params, kappa=kappa + h)
@@ -273,7 +285,7 @@ def fit_damped_sinusoid(t: np.ndarray, theta: np.ndarray) -> DampedSinusoidFit:
         return _pendulum_model(tau_, *p)
 
     def jac(tau_, *p):
-        return _jacobian(tau_, p)[0]
+        return _jacobian(tau_, p, kappa=None)[0]
 
     params, pcov = curve_fit(
         model, tau, x, p0=[sigma0, wd0, a0, b0, c0], jac=jac, method="lm", maxfev=2000
