@@ -88,13 +88,34 @@ def delayed_step_response(
     sample_time = float(t[1] - t[0]) if len(t) > 1 else 1.0
     transition, increment = _step_increment(A, B, sample_time)
     _, state = _step_increment(A, B, max(float(elapsed[first]), 0.0))
-    n_after = len(t) - first
-    outputs = np.empty(n_after)
-    for k in range(n_after):
-        outputs[k] = C @ state
-        state = transition @ state + increment
-    y[first:] = amplitude * (outputs + D)
+    states = _propagate(transition, increment, state, len(t) - first)
+    y[first:] = amplitude * (states @ C + D)
     return y
+
+
+def _propagate(transition: np.ndarray, increment: np.ndarray, state: np.ndarray, n: int):
+    """States x_0 … x_{n-1} of x_{k+1} = Φ x_k + Γ, by blocks of powers instead of n steps.
+
+    With z = (x, 1) and M = [[Φ, Γ], [0, 1]], z_k = M^k z_0: the powers M^0 …
+    M^{b-1} are formed once, then each block of b states is one matrix
+    product, and z jumps by M^b between blocks (n/b + b small products).
+    """
+    m = len(state)
+    M = np.eye(m + 1)
+    M[:m, :m], M[:m, m] = transition, increment
+    block = max(1, min(n, 32))
+    powers = np.empty((block, m + 1, m + 1))
+    powers[0] = np.eye(m + 1)
+    for j in range(1, block):
+        powers[j] = M @ powers[j - 1]
+    jump = M @ powers[-1]
+    z = np.append(state, 1.0)
+    states = np.empty((n, m))
+    for start in range(0, n, block):
+        count = min(block, n - start)
+        states[start : start + count] = (powers[:count] @ z)[:, :m]
+        z = jump @ z
+    return states
 
 
 def pade(delay: float, order: int) -> ct.TransferFunction:

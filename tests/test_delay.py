@@ -12,6 +12,7 @@ from __future__ import annotations
 import control as ct
 import numpy as np
 import pytest
+import scipy.linalg
 from scipy.optimize import brentq
 
 from pendulab.delay import (
@@ -296,3 +297,24 @@ def test_delayed_step_response_rejects_bad_input():
         delayed_step_response(
             ct.ss(np.eye(2) * -1, np.eye(2), np.eye(2), np.zeros((2, 2))), t, 0.0
         )
+
+
+def test_delayed_step_response_equals_the_sample_by_sample_recursion():
+    # The block-of-powers propagation against the plain recursion x_{k+1} = Φ x_k + Γ over
+    # 700 samples of a third-order plant, with Γ from A^-1 (e^{Ah} - I) B rather than the
+    # augmented exponential: measured 2.8e-15 absolute, 6.5e-14 of the peak.
+    system = ct.ss(ct.tf([209.4], [1, 14.7, 62.5, 900]))
+    t = np.arange(0.0, 7.0, 0.01)
+    y = delayed_step_response(system, t, step_time=1.0, amplitude=0.1, delay=0.0337)
+    A, B = np.asarray(system.A), np.asarray(system.B)[:, 0]
+    C = np.asarray(system.C)[0]
+    phi = scipy.linalg.expm(A * 0.01)
+    gamma = np.linalg.solve(A, (phi - np.eye(3)) @ B)
+    first = int(np.argmax(t >= 1.0337))
+    offset = t[first] - 1.0337
+    state = np.linalg.solve(A, (scipy.linalg.expm(A * offset) - np.eye(3)) @ B)
+    expected = np.zeros_like(t)
+    for k in range(first, t.size):
+        expected[k] = 0.1 * (C @ state)
+        state = phi @ state + gamma
+    assert np.max(np.abs(y - expected)) < 2e-13 * np.max(np.abs(expected))
