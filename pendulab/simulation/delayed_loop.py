@@ -30,6 +30,15 @@ def _ss_parts(plant: ct.LTI):
     )
 
 
+def _sample_time(controller) -> float:
+    Ts = controller.dt
+    if Ts is None or Ts is True or Ts == 0:
+        raise ValueError(
+            "the controller must be a discrete-time transfer function with a sample time"
+        )
+    return float(Ts)
+
+
 def discrete_delayed_plant(plant: ct.LTI, sample_time: float, dead_time: float) -> ct.StateSpace:
     """Exact ZOH discretization of ``G(s) e^{-s d}`` for any dead time ``d = n Ts + f``.
 
@@ -65,14 +74,19 @@ def discrete_delayed_plant(plant: ct.LTI, sample_time: float, dead_time: float) 
     Ts = float(sample_time)
     if not Ts > 0 or dead_time < 0:
         raise ValueError(f"need Ts > 0 and dead_time >= 0, got {Ts:g} and {dead_time:g} s")
+    A, B, C, D = _ss_parts(plant)
+    if B.shape[1] != 1 or C.shape[0] != 1:
+        raise ValueError("the plant must have one input and one output")
+    return ct.ss(*_delayed_plant_matrices(A, B, C, D, Ts, dead_time), Ts)
+
+
+def _delayed_plant_matrices(A, B, C, D, Ts: float, dead_time: float):
+    """The matrices of :func:`discrete_delayed_plant` (validated plant, Ts > 0, d >= 0)."""
     whole = int(np.floor(dead_time / Ts + 1e-9))
     fraction = dead_time - whole * Ts
     if fraction <= 1e-9 * Ts:
         fraction = 0.0
-    A, B, C, D = _ss_parts(plant)
-    nx, nu = A.shape[0], B.shape[1]
-    if nu != 1 or C.shape[0] != 1:
-        raise ValueError("the plant must have one input and one output")
+    nx = A.shape[0]
 
     def phi_gamma(t):
         augmented = np.zeros((nx + 1, nx + 1))
@@ -97,7 +111,7 @@ def discrete_delayed_plant(plant: ct.LTI, sample_time: float, dead_time: float) 
     CD[0, column(m)] += D[0, 0]  # the command the plant sees at t = k Ts is u[k - m]
     for j in range(m):
         AB[nx + j, column(j)] = 1.0  # the next u[k-j-1] is the present u[k-j]
-    return ct.ss(AB[:, :size], AB[:, size:], CD[:, :size], CD[:, size:], Ts)
+    return AB[:, :size], AB[:, size:], CD[:, :size], CD[:, size:]
 
 
 def delayed_loop_poles(
@@ -125,11 +139,7 @@ def delayed_loop_poles(
         The closed-loop poles ``z`` (complex, dimensionless), sorted by
         decreasing magnitude.
     """
-    Ts = controller.dt
-    if Ts is None or Ts is True or Ts == 0:
-        raise ValueError(
-            "the controller must be a discrete-time transfer function with a sample time"
-        )
+    Ts = _sample_time(controller)
     loop = discrete_delayed_plant(plant, Ts, dead_time) * ct.ss(controller)
     poles = np.linalg.eigvals(np.asarray(ct.feedback(loop, 1).A))
     return poles[np.argsort(-np.abs(poles))]
@@ -156,12 +166,16 @@ def dominant_pole_magnitudes(
     numpy.ndarray
         ``max |z|`` for each dead time (dimensionless; above 1: unstable).
     """
-    return np.array(
-        [
-            float(np.abs(delayed_loop_poles(plant, controller, d)[0]))
-            for d in np.atleast_1d(dead_times)
-        ]
-    )
+    Ts = _sample_time(controller)
+    parts = _ss_parts(plant)  # converted once for the whole grid
+    feedback_part = ct.ss(controller)
+    magnitudes = []
+    for d in np.atleast_1d(dead_times):
+        if d < 0:
+            raise ValueError(f"need dead_time >= 0, got {d:g} s")
+        loop = ct.ss(*_delayed_plant_matrices(*parts, Ts, float(d)), Ts) * feedback_part
+        magnitudes.append(float(np.max(np.abs(np.linalg.eigvals(ct.feedback(loop, 1).A)))))
+    return np.array(magnitudes)
 
 
 def unstable_dead_times(plant: ct.LTI, controller: ct.TransferFunction, dead_times) -> np.ndarray:
