@@ -17,6 +17,10 @@ parts:
     chapters:
       - file: book/06_cartpole_model
       - file: book/07_cartpole_pid
+  - caption: "Thesis: fractional calculus"
+    numbered: true
+    chapters:
+      - file: book/09_fractional_systems
   - caption: "Back matter"
     chapters:
       - file: book/data

@@ -506,9 +506,13 @@ def test_e_notation_counts_its_exponent_and_prints_in_powers_of_ten():
 
 def test_consistency_table_of_the_thesis():
     table = published.consistency_table(document=THESIS)
-    assert len(table.frame) == len(published.thesis_model.consistency_checks()) + len(
-        published.thesis_pid.consistency_checks()
+    modules = (
+        published.thesis_model,
+        published.thesis_pid,
+        published.thesis_calculus,
+        published.thesis_systems,
     )
+    assert len(table.frame) == sum(len(m.consistency_checks()) for m in modules)
     with pytest.raises(ValueError, match="unknown document"):
         published.consistency_table(document="novel")
 

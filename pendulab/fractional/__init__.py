@@ -21,7 +21,11 @@
   with Caputo initial conditions;
 * :mod:`~pendulab.fractional.expression`: the text form ``"1/(s^0.5 + 1)"``;
 * :mod:`~pendulab.fractional.frequency_plots`: Bode and Nyquist plots in the
-  book's style, exact responses beside python-control ones.
+  book's style, exact responses beside python-control ones;
+* :mod:`~pendulab.fractional.state_space`: :class:`FractionalStateSpace`, the
+  commensurate state space with Caputo initial conditions;
+* :mod:`~pendulab.fractional.matignon_region`: the regions of the λ-plane
+  (unstable, stable, hyper-damped) and the principal-sheet poles.
 """
 
 from .commensurate_response import commensurate_impulse, commensurate_step
@@ -30,6 +34,13 @@ from .forced_response import zoh_forced_response
 from .frequency_plots import bode_plot, nyquist_plot
 from .laplace_inversion import inverse_laplace, pole_region_stable, principal_poles
 from .matignon import MATIGNON_MARGIN, matignon_stable, pseudo_polynomial_roots
+from .matignon_region import (
+    REGIONS,
+    principal_sheet_poles,
+    region_angles,
+    region_polygons,
+    root_regions,
+)
 from .mittag_leffler import mittag_leffler
 from .operators import (
     caputo,
@@ -40,6 +51,7 @@ from .operators import (
     riemann_liouville,
 )
 from .oustaloup import oustaloup, oustaloup_zpk
+from .state_space import EIGENVECTOR_CONDITION_LIMIT, FractionalStateSpace
 from .transfer_function import FractionalTF
 
 __all__ = [
@@ -65,4 +77,11 @@ __all__ = [
     "solve_fode",
     "bode_plot",
     "nyquist_plot",
+    "FractionalStateSpace",
+    "EIGENVECTOR_CONDITION_LIMIT",
+    "REGIONS",
+    "principal_sheet_poles",
+    "region_angles",
+    "region_polygons",
+    "root_regions",
 ]
