@@ -20,6 +20,7 @@ parts:
   - caption: "Thesis: fractional calculus"
     numbered: true
     chapters:
+      - file: book/08_fractional_calculus
       - file: book/09_fractional_systems
   - caption: "Back matter"
     chapters:

@@ -25,10 +25,24 @@
 * :mod:`~pendulab.fractional.state_space`: :class:`FractionalStateSpace`, the
   commensurate state space with Caputo initial conditions;
 * :mod:`~pendulab.fractional.matignon_region`: the regions of the λ-plane
-  (unstable, stable, hyper-damped) and the principal-sheet poles.
+  (unstable, stable, hyper-damped) and the principal-sheet poles;
+* :mod:`~pendulab.fractional.power_functions`: :class:`PowerSum`, sums of
+  delayed powers with their exact fractional derivatives, integrals and
+  Laplace transforms;
+* :mod:`~pendulab.fractional.control_actions`: the fractional action K J^α on
+  the square-wave and trapezoidal errors (thesis §6.1);
+* :mod:`~pendulab.fractional.laplace_rules`: the Laplace transforms of the
+  Riemann–Liouville and Caputo derivatives with their initial values;
+* :mod:`~pendulab.fractional.memory`: the decay of the Grünwald–Letnikov
+  weights and the short-memory error;
+* :mod:`~pendulab.fractional.convergence`: observed orders of the operators;
+* :mod:`~pendulab.fractional.oustaloup_error`: the Oustaloup filter's error
+  against s^γ, by order and band, and its N → ∞ limit.
 """
 
 from .commensurate_response import commensurate_impulse, commensurate_step
+from .control_actions import derivative_action, integral_action, square_wave_error, trapezoid_error
+from .convergence import discretization_errors, observed_order
 from .fode import solve_fode
 from .forced_response import zoh_forced_response
 from .frequency_plots import bode_plot, nyquist_plot
@@ -51,6 +65,8 @@ from .operators import (
     riemann_liouville,
 )
 from .oustaloup import oustaloup, oustaloup_zpk
+from .oustaloup_error import OustaloupError, error_summary, error_table
+from .power_functions import PowerSum
 from .state_space import EIGENVECTOR_CONDITION_LIMIT, FractionalStateSpace
 from .transfer_function import FractionalTF
 
@@ -84,4 +100,14 @@ __all__ = [
     "region_angles",
     "region_polygons",
     "root_regions",
+    "PowerSum",
+    "derivative_action",
+    "integral_action",
+    "square_wave_error",
+    "trapezoid_error",
+    "discretization_errors",
+    "observed_order",
+    "OustaloupError",
+    "error_summary",
+    "error_table",
 ]
