@@ -24,5 +24,6 @@ parts:
       - file: book/09_fractional_systems
   - caption: "Back matter"
     chapters:
+      - file: book/appendix_benchmarks
       - file: book/data
       - file: book/references
