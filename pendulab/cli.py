@@ -22,7 +22,8 @@ Commands
     its columns name.
 ``synthesize FOLDER``
     Regenerate the reference recordings from the truth model.
-``cartpole --kp KP --ki KI --kd KD [--filter N] [--gravity G] [--nonlinear] [--json]``
+``cartpole --kp KP --ki KI --kd KD [--lam L] [--mu M] [--method M] [--filter N] ...``
+    (also ``[--gravity G] [--nonlinear] [--t-final T] [--time-step DT] [--json]``)
     The thesis' disturbance-rejection run: the cart-pole's angle loop under a
     PID on ``-theta``, hit by 1000 N for 1 ms at ``t = 0``
     (:func:`~pendulab.cartpole.angle_loop.angle_loop_summary`); also
@@ -294,11 +295,46 @@ def _number(args, name: str) -> float | None:
     return value
 
 
-def _cartpole_controller(values: dict):
-    """The angle controller the options ask for (the place a fractional-order PID joins)."""
+def _cartpole_controller(values: dict, method: str = "direct"):
+    """The angle controller the options ask for: the integer PID, or a FOPID."""
     from .cartpole.angle_loop import angle_pid
+    from .fractional.fopid import FOPID
 
-    return angle_pid(values["kp"], values["ki"], values["kd"], values["filter"])
+    if values["lam"] == 1 and values["mu"] == 1 and method == "direct":
+        return angle_pid(values["kp"], values["ki"], values["kd"], values["filter"])
+    if values["filter"] is not None:
+        raise ValueError("--filter applies to the integer PID only (--lam 1 --mu 1, direct)")
+    return FOPID(values["kp"], values["ki"], values["kd"], values["lam"], values["mu"])
+
+
+def _cartpole_summary(controller, values: dict, args) -> dict:
+    """Run the pulse; the integer PID by the exact continuous route, a FOPID directly."""
+    import numpy as np
+
+    from .cartpole.angle_loop import disturbance_rejection, run_parameters
+    from .cartpole.fopid_loop import fopid_rejection
+    from .fractional.fopid import FOPID
+    from .metrics import integral_criteria, rise_time
+
+    params = run_parameters(values["gravity"], values["t-final"], values["time-step"])
+    timing = {"t_final": values["t-final"], "time_step": values["time-step"]}
+    if isinstance(controller, FOPID):
+        summary = fopid_rejection(
+            controller, params, method=args.method, nonlinear=args.nonlinear, **timing
+        ).to_dict()
+    else:
+        result = disturbance_rejection(controller, params, nonlinear=args.nonlinear, **timing)
+        summary = result.to_dict()
+        t, theta = result.response.time, result.response.outputs[2]
+        with np.errstate(over="ignore", invalid="ignore"):  # an unstable run may overflow
+            summary.update(integral_criteria(t, -theta) if np.all(np.isfinite(theta)) else {})
+            summary["rise_time"] = rise_time(t, theta)
+        summary["stability_method"] = "closed-loop poles"
+        summary["method"] = "exact"
+    for key in ("iae", "ise", "itae", "rise_time"):  # not finite: not a number to print
+        value = summary.get(key)
+        summary[key] = value if value is not None and math.isfinite(value) else None
+    return summary
 
 
 def _format_value(value, unit: str, digits: int = 4) -> str:
@@ -309,26 +345,18 @@ def _format_value(value, unit: str, digits: int = 4) -> str:
 
 
 def _cartpole(args) -> int:
-    from .cartpole.angle_loop import angle_loop_summary, run_parameters
-
-    values = {name: _number(args, name) for name in ("kp", "ki", "kd", "filter", "gravity")}
-    values.update({name: _number(args, name) for name in ("t-final", "time-step")})
+    names = ("kp", "ki", "kd", "filter", "gravity", "lam", "mu", "t-final", "time-step")
+    values = {name: _number(args, name) for name in names}
     try:
-        controller = _cartpole_controller(values)
-        run_parameters(values["gravity"], values["t-final"], values["time-step"])
+        controller = _cartpole_controller(values, args.method)
+        summary = _cartpole_summary(controller, values, args)
     except ValueError as error:
         message = str(error)
         for name, flag in (("t_final", "--t-final"), ("time_step", "--time-step")):
             message = message.replace(name, flag)
         raise BadInputError(f"cartpole: {message}") from None
-    summary = angle_loop_summary(
-        controller,
-        gravity=values["gravity"],
-        nonlinear=args.nonlinear,
-        t_final=values["t-final"],
-        time_step=values["time-step"],
-    )
     summary["gains"] = {"kp": values["kp"], "ki": values["ki"], "kd": values["kd"]}
+    summary["orders"] = {"lam": values["lam"], "mu": values["mu"]}
     summary["filter"] = values["filter"]
     if args.json:
         _print_json(summary)
@@ -338,6 +366,8 @@ def _cartpole(args) -> int:
         if values["filter"] is None
         else f"filter N = {values['filter']:g} rad/s"
     )
+    if summary["closed_loop_poles"] is None or values["lam"] != 1 or values["mu"] != 1:
+        derivative = f"lambda = {values['lam']:g}, mu = {values['mu']:g}, {args.method} solver"
     print(
         f"cart-pole angle loop: {summary['controller']} kp = {values['kp']:g} N/rad, "
         f"ki = {values['ki']:g} N/(rad s), kd = {values['kd']:g} N s/rad, {derivative}"
@@ -347,12 +377,17 @@ def _cartpole(args) -> int:
         f"  {model}, g = {summary['gravity']:g} m/s^2; 1000 N for 1 ms at t = 0 (1 N s); "
         f"{values['t-final']:g} s"
     )
-    # Conjugate pairs once, with ±; real poles without a zero imaginary part.
-    pairs = [complex(re, im) for re, im in summary["closed_loop_poles"] if im >= -1e-12]
-    poles = ", ".join(
-        f"{p.real:.4f} ± {p.imag:.4f}j" if p.imag > 1e-12 else f"{p.real:.4f}" for p in pairs
-    )
-    print(f"  closed-loop poles  {poles} rad/s: {'stable' if summary['stable'] else 'UNSTABLE'}")
+    verdict = "stable" if summary["stable"] else "UNSTABLE"
+    if summary["closed_loop_poles"] is None:
+        method = summary["stability_method"]
+        print(f"  closed-loop poles  none: fractional orders; {method}: {verdict}")
+    else:
+        # Conjugate pairs once, with ±; real poles without a zero imaginary part.
+        pairs = [complex(re, im) for re, im in summary["closed_loop_poles"] if im >= -1e-12]
+        poles = ", ".join(
+            f"{p.real:.4f} ± {p.imag:.4f}j" if p.imag > 1e-12 else f"{p.real:.4f}" for p in pairs
+        )
+        print(f"  closed-loop poles  {poles} rad/s: {verdict}")
     print(
         f"  peak angle         {_format_value(summary['peak'], 'rad')} at "
         f"{_format_value(summary['t_peak'], 's', 3)}"
@@ -371,6 +406,12 @@ def _cartpole(args) -> int:
         f"  cart velocity      {_format_value(summary['cart_velocity'], 'm/s')} at the end "
         f"(largest |x| {_format_value(summary['cart_excursion'], 'm', 3)})"
     )
+    print(
+        f"  rise time          {_format_value(summary['rise_time'], 's', 4)} (10-90 % of |theta|)"
+    )
+    criteria = [_format_value(summary[k], u) for k, u in (("iae", "rad s"), ("ise", "rad^2 s"))]
+    criteria.append(_format_value(summary["itae"], "rad s^2"))
+    print(f"  IAE, ISE, ITAE     {', '.join(criteria)}")
     if summary["diverged"]:
         print(
             f"  the response overflowed: the numbers are those up to t = "
@@ -533,6 +574,8 @@ def _add_cartpole(commands, json_help: str) -> None:
             None,
             "derivative filter kd N s/(s + N), N > 0 in rad/s (default: an ideal derivative)",
         ),
+        ("--lam", "LAMBDA", False, "1", "order of the integral, ki s^-lambda (default 1)"),
+        ("--mu", "MU", False, "1", "order of the derivative, kd s^mu (default 1)"),
         ("--gravity", "G", False, "9.81", "gravitational acceleration (m/s^2, default 9.81)"),
         ("--t-final", "T", False, "5", "simulated time (s, default 5)"),
         (
@@ -550,6 +593,13 @@ def _add_cartpole(commands, json_help: str) -> None:
         "--nonlinear",
         action="store_true",
         help="simulate the nonlinear plant (the poles are then its linearization's)",
+    )
+    cartpole.add_argument(
+        "--method",
+        choices=("direct", "discrete"),
+        default="direct",
+        help="for fractional orders: 'direct' solves the loop in the time domain by product "
+        "integration (default); 'discrete' runs the sampled Grunwald-Letnikov controller",
     )
     cartpole.add_argument("--json", action="store_true", help=json_help)
     cartpole.set_defaults(handler=_cartpole)

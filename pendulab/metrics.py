@@ -1,10 +1,17 @@
-"""Figures of merit that compare a model's response with a measurement."""
+"""Figures of merit: a model against a measurement, and a response against its criteria."""
 
 from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["percent_error", "fit_percent", "rms", "best_scale"]
+__all__ = [
+    "percent_error",
+    "fit_percent",
+    "rms",
+    "best_scale",
+    "rise_time",
+    "integral_criteria",
+]
 
 
 def rms(x: np.ndarray) -> float:
@@ -113,3 +120,79 @@ def best_scale(measured: np.ndarray, unit_response: np.ndarray) -> float:
     if energy == 0:
         raise ValueError("the unit response is identically zero")
     return float(np.asarray(measured, dtype=float) @ y1) / energy
+
+
+def rise_time(t, y, low: float = 0.1, high: float = 0.9) -> float | None:
+    """Time for |y| to climb from ``low`` to ``high`` of its first peak: the 10–90 % rise.
+
+    For a response that starts at rest and is pushed away from zero (a
+    regulator hit by a disturbance) this is the usual step-response rise
+    time applied to the first excursion: it measures how fast the
+    disturbance acts against the controller, whatever the sign, and does
+    not depend on the later, slower return. The crossings are interpolated
+    linearly between samples.
+
+    Parameters
+    ----------
+    t : array_like
+        Increasing sample times (s).
+    y : array_like
+        The response (any unit), starting near 0.
+    low, high : float, default 0.1 and 0.9
+        Fractions of the first peak's magnitude, 0 ≤ low < high ≤ 1.
+
+    Returns
+    -------
+    float or None
+        The rise time (s); None if y never leaves zero.
+    """
+    t, y = np.asarray(t, float), np.abs(np.asarray(y, float))
+    if t.shape != y.shape or t.ndim != 1 or t.size < 2:
+        raise ValueError("rise_time: t and y must be 1-D arrays of the same length (>= 2)")
+    if not 0 <= low < high <= 1:
+        raise ValueError(f"rise_time: need 0 <= low < high <= 1, got {low!r}, {high!r}")
+    if not np.all(np.isfinite(y)) or y.max() == 0:
+        return None
+    falling = np.flatnonzero(np.diff(y) < 0)
+    first_peak = int(falling[0]) if falling.size else y.size - 1
+    peak = y[first_peak]
+
+    def crossing(level: float) -> float:
+        i = int(np.argmax(y[: first_peak + 1] >= level))
+        if i == 0:
+            return float(t[0])
+        return float(t[i - 1] + (level - y[i - 1]) / (y[i] - y[i - 1]) * (t[i] - t[i - 1]))
+
+    return crossing(high * peak) - crossing(low * peak)
+
+
+def integral_criteria(t, e) -> dict[str, float]:
+    """IAE, ISE and ITAE of an error signal, by the trapezoidal rule.
+
+    IAE = ∫ |e| dt, ISE = ∫ e² dt, ITAE = ∫ t |e| dt over the samples' span.
+    For the regulator the error is −θ: IAE and ISE weigh the whole response,
+    ITAE penalizes what is left late (slow settling, drift).
+
+    Parameters
+    ----------
+    t : array_like
+        Increasing sample times (s).
+    e : array_like
+        The error (e.g. rad).
+
+    Returns
+    -------
+    dict
+        ``{"iae": rad·s, "ise": rad²·s, "itae": rad·s²}`` (in the error's unit).
+    """
+    t, e = np.asarray(t, float), np.asarray(e, float)
+    if t.shape != e.shape or t.ndim != 1 or t.size < 2:
+        raise ValueError("integral_criteria: t and e must be 1-D arrays of the same length (>= 2)")
+    if not (np.all(np.isfinite(t)) and np.all(np.isfinite(e))):
+        raise ValueError("integral_criteria: t and e must be finite")
+    magnitude = np.abs(e)
+    return {
+        "iae": float(np.trapezoid(magnitude, t)),
+        "ise": float(np.trapezoid(e * e, t)),
+        "itae": float(np.trapezoid((t - t[0]) * magnitude, t)),
+    }

@@ -160,3 +160,56 @@ def test_subprocess_bad_input_has_no_traceback():
     )
     assert result.returncode == 2
     assert "Traceback" not in result.stderr and one_line(result.stderr.strip())
+
+
+# ------------------------------------------------------------------ fractional orders
+THESIS_FOPID = ["--kp", "150", "--ki", "260", "--kd", "21", "--lam", "0.35", "--mu", "1.1"]
+FRACTIONAL_METRICS = ("peak", "undershoot", "rise_time", "iae", "ise", "itae", "cart_velocity")
+
+
+def test_fractional_orders_report_matignon_and_no_poles(capsys):
+    result = run_json(capsys, *THESIS_FOPID)
+    assert result["closed_loop_poles"] is None
+    assert result["stability_method"] == "matignon" and result["stable"] is False
+    assert result["orders"] == {"lam": 0.35, "mu": 1.1}
+    for key in (*METRICS, "rise_time", "iae", "ise", "itae"):
+        assert key in result
+
+
+def test_fractional_metrics_are_stable_when_the_step_is_halved(capsys):
+    # Relative changes from 1 ms to 0.5 ms: peak 3.6e-5, undershoot 1.0e-5, rise time 2.5e-4,
+    # IAE 4.5e-6, ISE 1.6e-5, ITAE 1.5e-5, cart velocity 3.5e-7 (peak force 0.9 %: it occurs
+    # during the 1 ms pulse). The issue asks for 1 %.
+    coarse = run_json(capsys, *THESIS_FOPID)
+    fine = run_json(capsys, *THESIS_FOPID, "--time-step", "0.0005")
+    for key in FRACTIONAL_METRICS:
+        assert fine[key] == pytest.approx(coarse[key], rel=1e-3), key
+    assert fine["peak_force"] == pytest.approx(coarse["peak_force"], rel=0.01)
+
+
+def test_integer_orders_on_the_sampled_controller_agree_with_the_exact_route(capsys):
+    # The Grünwald–Letnikov controller at λ = μ = 1 (rectangle rule and backward difference,
+    # zero-order hold, 1 ms) against the exact continuous PID: peak 0.041545 vs 0.041002
+    # (1.3 %), IAE 0.2 %; the poles are the integer loop's.
+    exact = run_json(capsys, *THESIS_FOPID[:6])
+    sampled = run_json(capsys, *THESIS_FOPID[:6], "--method", "discrete")
+    assert sampled["peak"] == pytest.approx(exact["peak"], rel=0.04)
+    assert sampled["iae"] == pytest.approx(exact["iae"], rel=0.006)
+    ours = np.sort_complex([complex(*p) for p in sampled["closed_loop_poles"]])
+    theirs = np.sort_complex([complex(*p) for p in exact["closed_loop_poles"]])
+    assert ours == pytest.approx(theirs, rel=1e-12)
+
+
+@pytest.mark.parametrize(
+    "extra, message",
+    [
+        (["--lam", "0.5", "--filter", "100"], "--filter applies to the integer PID only"),
+        (["--mu", "3"], "mu must be in [0, 2]"),
+        (["--lam", "x"], "--lam: 'x' is not a number"),
+    ],
+)
+def test_fractional_bad_input_is_one_line(capsys, extra, message):
+    code = main(["cartpole", *THESIS_FOPID[:6], *extra])
+    err = capsys.readouterr().err
+    assert code == 2 and message in err
+    assert one_line(err.strip())

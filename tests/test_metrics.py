@@ -81,3 +81,39 @@ def test_best_scale_ignores_the_orthogonal_part():
 def test_best_scale_rejects_a_zero_unit_response():
     with pytest.raises(ValueError, match="identically zero"):
         best_scale(np.ones(3), np.zeros(3))
+
+
+def test_rise_time_of_t_exp_minus_t_matches_lambert_w():
+    # y = t e^{-t} peaks at t = 1; it reaches f/e where t = -W0(-f/e). Sampled every 1 ms,
+    # linear interpolation: measured 2.2e-7 s.
+    from scipy.special import lambertw
+
+    from pendulab.metrics import rise_time
+
+    t = np.linspace(0.0, 5.0, 5001)
+    y = -t * np.exp(-t)  # the sign does not matter
+    crossing = [float(-lambertw(-f / np.e, 0).real) for f in (0.1, 0.9)]
+    assert rise_time(t, y) == pytest.approx(crossing[1] - crossing[0], abs=7e-7)
+
+
+def test_rise_time_of_zero_is_none_and_bad_levels_raise():
+    from pendulab.metrics import rise_time
+
+    t = np.linspace(0.0, 1.0, 11)
+    assert rise_time(t, np.zeros(11)) is None
+    with pytest.raises(ValueError, match="low < high"):
+        rise_time(t, t, low=0.9, high=0.1)
+
+
+def test_integral_criteria_of_a_decaying_exponential():
+    # e = e^{-t} on [0, 10]: IAE = 1 - e^-10, ISE = (1 - e^-20)/2, ITAE = 1 - 11 e^-10, by the
+    # trapezoidal rule on 10001 samples: measured 8.3e-8 (IAE), 1.7e-7 (ISE), 8.3e-8 (ITAE).
+    from pendulab.metrics import integral_criteria
+
+    t = np.linspace(0.0, 10.0, 10001)
+    got = integral_criteria(t, np.exp(-t))
+    assert got["iae"] == pytest.approx(1 - np.exp(-10), abs=3e-7)
+    assert got["ise"] == pytest.approx((1 - np.exp(-20)) / 2, abs=5e-7)
+    assert got["itae"] == pytest.approx(1 - 11 * np.exp(-10), abs=3e-7)
+    with pytest.raises(ValueError, match="finite"):
+        integral_criteria(t, np.full_like(t, np.nan))

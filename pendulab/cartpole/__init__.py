@@ -18,7 +18,10 @@
 * :mod:`~pendulab.cartpole.pendulum_solutions`: the linear pendulum solved by
   sympy, and the thesis' printed solution for comparison;
 * :mod:`~pendulab.cartpole.equilibria`: the equations about the upright and the
-  hanging equilibrium, and the thesis' printed linear model (eq. 2.7.24).
+  hanging equilibrium, and the thesis' printed linear model (eq. 2.7.24);
+* :mod:`~pendulab.cartpole.fopid_loop`: the pulse run under a fractional PID,
+  solved directly in the time domain (product integration, or the sampled
+  Grünwald–Letnikov controller), with its stability by Matignon's test.
 """
 
 from .angle_loop import (
@@ -30,6 +33,7 @@ from .angle_loop import (
     disturbance_rejection,
     run_parameters,
     simulate_pulse,
+    summarize_pulse,
 )
 from .derivation import (
     EquationsOfMotion,
@@ -53,6 +57,12 @@ from .feedback_law import (
     closed_loop_system,
     controller_transfer_function,
     state_feedback,
+)
+from .fopid_loop import (
+    FopidRejection,
+    angle_loop_transfer_function,
+    fopid_rejection,
+    simulate_fopid_pulse,
 )
 from .lqr_baseline import (
     FALL_ANGLE,
@@ -152,6 +162,11 @@ __all__ = [
     "disturbance_rejection",
     "run_parameters",
     "simulate_pulse",
+    "summarize_pulse",
+    "FopidRejection",
+    "angle_loop_transfer_function",
+    "fopid_rejection",
+    "simulate_fopid_pulse",
     "FeedbackLaw",
     "TransferFunctionController",
     "angle_feedback",

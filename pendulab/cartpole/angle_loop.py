@@ -43,6 +43,7 @@ __all__ = [
     "simulate_pulse",
     "DisturbanceRejection",
     "disturbance_rejection",
+    "summarize_pulse",
     "run_parameters",
     "angle_loop_summary",
 ]
@@ -526,21 +527,70 @@ def disturbance_rejection(
     response, status = _simulate(
         law, params, nonlinear, t_final, time_step, pulse_force, pulse_width
     )
+    poles = closed_loop_poles(law, params)
+    return summarize_pulse(
+        response,
+        status,
+        controller=law.name,
+        poles=poles,
+        stable=bool(np.all(poles.real < 0)),
+        gravity=params.gravity,
+        nonlinear=nonlinear,
+        impulse=pulse_force * pulse_width,
+    )
+
+
+def summarize_pulse(
+    response: ct.TimeResponseData,
+    status: str,
+    *,
+    controller: str,
+    poles,
+    stable: bool,
+    gravity: float,
+    nonlinear: bool,
+    impulse: float,
+) -> DisturbanceRejection:
+    """The numbers of a pulse response (outputs ``x, x_dot, theta, theta_dot, F, d``).
+
+    Parameters
+    ----------
+    response : control.TimeResponseData
+        The simulated signals, in the layout of :func:`simulate_pulse`.
+    status : str
+        ``"completed"``, ``"fallen"`` or ``"diverged"``.
+    controller : str
+        The controller's label.
+    poles : array_like
+        Closed-loop poles (rad/s); empty when the loop has none (fractional).
+    stable : bool
+        The loop's stability verdict.
+    gravity : float
+        ``g`` (m/s²).
+    nonlinear : bool
+        Whether the nonlinear plant was simulated.
+    impulse : float
+        The disturbance's impulse (N·s).
+
+    Returns
+    -------
+    DisturbanceRejection
+        Peak, undershoot, settling time (None unless stable and completed),
+        peak force and the cart's velocity, drift and excursion.
+    """
     t = response.time
     signals = dict(zip(_OUTPUTS, np.asarray(response.outputs, float), strict=True))
     theta = signals["theta"]
-    poles = closed_loop_poles(law, params)
     peak, t_peak = _refined_peak(t, theta)
     low, _ = _refined_peak(t, -theta)
     undershoot = max(0.0, low)
-    stable = bool(np.all(poles.real < 0))
     settling = None
     if stable and status == "completed":
         settling = _settling_time(t, theta, max(abs(peak), undershoot, float(np.abs(theta).max())))
     return DisturbanceRejection(
-        controller=law.name,
-        closed_loop_poles=poles,
-        stable=stable,
+        controller=controller,
+        closed_loop_poles=np.asarray(poles, complex),
+        stable=bool(stable),
         peak=peak,
         t_peak=t_peak,
         undershoot=undershoot,
@@ -549,11 +599,11 @@ def disturbance_rejection(
         cart_velocity=float(signals["x_dot"][-1]),
         cart_drift=_drift(t, signals["x"]),
         cart_excursion=float(np.max(np.abs(signals["x"]))),
-        gravity=params.gravity,
+        gravity=gravity,
         nonlinear=nonlinear,
         fallen=status == "fallen",
         diverged=status == "diverged",
-        impulse=pulse_force * pulse_width,
+        impulse=impulse,
         time_step=float(t[1] - t[0]),
         response=response,
     )

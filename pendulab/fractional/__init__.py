@@ -37,13 +37,17 @@
   weights and the short-memory error;
 * :mod:`~pendulab.fractional.convergence`: observed orders of the operators;
 * :mod:`~pendulab.fractional.oustaloup_error`: the Oustaloup filter's error
-  against s^γ, by order and band, and its N → ∞ limit.
+  against s^γ, by order and band, and its N → ∞ limit;
+* :mod:`~pendulab.fractional.fopid`: the fractional PID (exact transfer
+  function, discrete Grünwald–Letnikov implementation with short memory) and
+  the sample-by-sample operators of the time solver.
 """
 
 from .commensurate_response import commensurate_impulse, commensurate_step
 from .control_actions import derivative_action, integral_action, square_wave_error, trapezoid_error
 from .convergence import discretization_errors, observed_order
 from .fode import solve_fode
+from .fopid import FOPID, DiscreteFOPID, L1Derivative, ProductTrapezoid
 from .forced_response import zoh_forced_response
 from .frequency_plots import bode_plot, nyquist_plot
 from .laplace_inversion import inverse_laplace, pole_region_stable, principal_poles
@@ -110,4 +114,8 @@ __all__ = [
     "OustaloupError",
     "error_summary",
     "error_table",
+    "FOPID",
+    "DiscreteFOPID",
+    "L1Derivative",
+    "ProductTrapezoid",
 ]
