@@ -596,10 +596,11 @@ def _add_cartpole(commands, json_help: str) -> None:
     )
     cartpole.add_argument(
         "--method",
-        choices=("direct", "discrete"),
+        choices=("direct", "discrete", "exact"),
         default="direct",
         help="for fractional orders: 'direct' solves the loop in the time domain by product "
-        "integration (default); 'discrete' runs the sampled Grunwald-Letnikov controller",
+        "integration (default; the only one with --nonlinear); 'discrete' runs the sampled "
+        "Grunwald-Letnikov controller; 'exact' inverts the linear loop's Laplace transforms",
     )
     cartpole.add_argument("--json", action="store_true", help=json_help)
     cartpole.set_defaults(handler=_cartpole)

@@ -14,6 +14,10 @@ the force linear over each step (first-order hold):
   order for fractional ones;
 * ``method="direct"``, nonlinear plant: classical Runge–Kutta over the step
   with the same force, two corrector passes;
+* ``method="exact"``, linear plant only: no time stepping at all, each
+  output's transfer function from the disturbance inverted exactly
+  (:func:`~pendulab.fractional.laplace_inversion.inverse_laplace`), the
+  pulse as the difference of two step responses;
 * ``method="discrete"``: the microcontroller's loop, the
   Grünwald–Letnikov :class:`~pendulab.fractional.fopid.DiscreteFOPID`
   (optionally with short memory and measurement noise) sampled every step,
@@ -60,7 +64,7 @@ __all__ = [
 ]
 
 #: The time-domain methods of :func:`simulate_fopid_pulse`.
-METHODS = ("direct", "discrete")
+METHODS = ("direct", "discrete", "exact")
 
 _OUTPUTS = ["x", "x_dot", "theta", "theta_dot", "F", "d"]
 _THETA, _RATE = 2, 3
@@ -222,6 +226,64 @@ def _discrete(c, params, t, d, x0, memory, force_limit, noise, seed, nonlinear):
     return X, U
 
 
+def _strip_origin(system: FractionalTF) -> FractionalTF:
+    """Cancel the power of s that numerator and denominator share."""
+    if not system.num:
+        return system
+    low = min(o for _, o in system.num + system.den)
+    if low <= 0:
+        return system
+    num = [(c, o - low) for c, o in system.num]
+    return FractionalTF(num, [(c, o - low) for c, o in system.den])
+
+
+def _polynomial_terms(coefficients) -> list[tuple[float, float]]:
+    """(coefficient, power) pairs of a polynomial (highest power first), rounding noise dropped."""
+    c = np.asarray(coefficients, float)
+    tiny = 1e-10 * np.max(np.abs(c))
+    degree = c.size - 1
+    return [(float(v), float(degree - i)) for i, v in enumerate(c) if abs(v) > tiny]
+
+
+def _exact_linear(c: FOPID, params, t, pulse_force, pulse_width):
+    """Every output of the linear loop from the pulse, by exact inverse Laplace transforms.
+
+    With the plant's outputs N_i(s)/D(s) over one common denominator (its
+    state space), the loop's outputs from the disturbance are N_i s^λ / Δ and
+    the force −N_θ (kp s^λ + ki + kd s^{λ+μ}) / Δ, with
+    Δ = D s^λ + N_θ (kp s^λ + ki + kd s^{λ+μ}): no factor to cancel between
+    separately formed transfer functions.
+    """
+    from ..fractional.laplace_inversion import inverse_laplace
+
+    h = t[1] - t[0]
+    shift = int(round(pulse_width / h))
+    if pulse_width and abs(shift * h - pulse_width) > 1e-9 * pulse_width:
+        raise ValueError("method='exact' needs the pulse width to be a whole number of steps")
+    ss = linear_state_space(params)
+    A, B = np.asarray(ss.A), np.asarray(ss.B)
+    numerators = []
+    for i in range(4):
+        tf = ct.ss2tf(A, B, np.eye(4)[i : i + 1], np.zeros((1, 1)))
+        numerators.append(_polynomial_terms(tf.num[0][0]))
+    D = _polynomial_terms(tf.den[0][0])
+    controller = [(c.kp, c.lam), (c.ki, 0.0), (c.kd, c.lam + c.mu)]
+    n_theta = numerators[_THETA]
+    delta = [(a, o + c.lam) for a, o in D] + [
+        (a * b, o + p) for a, o in n_theta for b, p in controller
+    ]
+    responses = [[(a, o + c.lam) for a, o in n] for n in numerators]
+    responses.append([(-a * b, o + p) for a, o in n_theta for b, p in controller])
+    outputs = []
+    for num in responses:
+        system = _strip_origin(FractionalTF(num, delta))
+        step = inverse_laplace(system.num, [(a, o + 1.0) for a, o in system.den], t)
+        delayed = np.zeros_like(step)
+        delayed[shift:] = step[: len(t) - shift]
+        outputs.append(pulse_force * (step - delayed))
+    return np.column_stack(outputs[:4]), outputs[4]
+
+
 def _clip(u: float, limit: float | None) -> float:
     return u if limit is None else min(max(u, -limit), limit)
 
@@ -250,9 +312,10 @@ def simulate_fopid_pulse(
         C(s) = Kp + Ki s^{−λ} + Kd s^{μ} on e = −θ (rad) to the force (N).
     params : CartPoleParameters
         The cart-pole's parameters.
-    method : {"direct", "discrete"}
-        The continuous controller by product integration, or the sampled
-        Grünwald–Letnikov controller (see the module docstring).
+    method : {"direct", "discrete", "exact"}
+        The continuous controller by product integration, the sampled
+        Grünwald–Letnikov controller, or the exact inverse Laplace transforms
+        of the linear loop (see the module docstring).
     nonlinear : bool, default False
         Simulate the nonlinear plant.
     t_final : float, default 5
@@ -292,7 +355,13 @@ def simulate_fopid_pulse(
     t = _grid(t_final, time_step)
     d = _pulse(t, pulse_force, pulse_width)
     x0 = np.zeros(4) if x0 is None else np.asarray(x0, float).reshape(4)
-    if method == "discrete":
+    if method == "exact":
+        if nonlinear or force_limit is not None or memory is not None or np.any(x0):
+            raise ValueError(
+                "method='exact' is the linear loop from rest, without saturation or memory"
+            )
+        X, U = _exact_linear(controller, params, t, pulse_force, pulse_width)
+    elif method == "discrete":
         X, U = _discrete(controller, params, t, d, x0, memory, force_limit, noise, seed, nonlinear)
     else:
         if controller.mu >= 2:
@@ -416,7 +485,7 @@ def fopid_rejection(
         The angle controller.
     params : CartPoleParameters
         The cart-pole's parameters.
-    method : {"direct", "discrete"}
+    method : {"direct", "discrete", "exact"}
         The time-domain method.
     nonlinear : bool, default False
         Simulate the nonlinear plant.

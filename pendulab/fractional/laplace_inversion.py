@@ -40,7 +40,7 @@ __all__ = [
 ]
 
 _CLUSTER = 1e-5  # poles closer than this (relative) are treated as one cluster
-_MAX_DEGREE = 120  # largest degree in λ = s^q used to seed the pole search
+_SEED_DEGREES = (120, 480)  # degrees in λ = s^q tried, in turn, to seed the pole search
 
 
 def _terms(terms, what: str) -> list[tuple[float, float]]:
@@ -98,7 +98,7 @@ def _radius_bounds(terms) -> tuple[float, float]:
     return math.exp(lo - 1.0), math.exp(hi + 1.0)
 
 
-def _seed_order(orders: list[float]) -> tuple[float, list[int]]:
+def _seed_order(orders: list[float], max_degree: int) -> tuple[float, list[int]]:
     """A commensurate order q and integer powers k with k q ≈ each order."""
     span = max(orders)
     fractions = [Fraction(o).limit_denominator(1000) for o in orders]
@@ -108,9 +108,9 @@ def _seed_order(orders: list[float]) -> tuple[float, list[int]]:
         for f in fractions:
             num = math.gcd(num, f.numerator * (den // f.denominator))
         q = num / den if num else 1.0
-        if span / q <= _MAX_DEGREE:
+        if span / q <= max_degree:
             return q, [round(o / q) for o in orders]
-    q = span / _MAX_DEGREE
+    q = span / max_degree
     return q, [round(o / q) for o in orders]
 
 
@@ -189,6 +189,35 @@ def principal_zero_count(den) -> int:
     return _winding(terms, math.log(r_lo), math.log(r_hi))
 
 
+def _search(terms, orders: list[float], max_degree: int) -> list[complex]:
+    """Zeros in w = log s, seeded from a commensurate polynomial of degree <= max_degree."""
+    q, powers = _seed_order(orders, max_degree)
+    coefficients = np.zeros(max(powers) + 1)
+    for (c, _), k in zip(terms, powers, strict=True):
+        coefficients[max(powers) - k] += c
+    lam = np.roots(np.trim_zeros(coefficients, "f")).astype(complex)
+    lam = lam[lam != 0]
+    # s = λ^{1/q} on every branch that lands on the principal sheet (several when q > 1)
+    turns = np.arange(-math.ceil(q / 2) - 1, math.ceil(q / 2) + 2)
+    angles = (np.angle(lam)[:, None] + 2 * math.pi * turns[None, :]).ravel()
+    moduli = np.repeat(np.abs(lam), turns.size)
+    keep = np.abs(angles) < q * math.pi * 1.05
+    w = np.log(moduli[keep]) / q + 1j * angles[keep] / q
+    exact = all(abs(k * q - o) <= 1e-12 * max(1.0, o) for k, o in zip(powers, orders, strict=True))
+    steps = [1.0] if exact else list(np.linspace(0.2, 1.0, 5))
+    for tau in steps:
+        stage = [(c, k * q + tau * (o - k * q)) for (c, o), k in zip(terms, powers, strict=True)]
+        w = _newton(stage, w)
+    w = w[np.isfinite(w) & (np.abs(w.imag) < math.pi)]
+    found: list[complex] = []
+    residual = np.abs(_polar(terms, np.exp(w.real), w.imag))
+    scale = np.sum(np.abs([c for c, _ in terms])[:, None] * np.exp(np.outer(orders, w.real)), 0)
+    for wi in w[residual <= 1e-7 * scale]:  # a double zero is found to about sqrt(eps)
+        if all(abs(wi - v) > 1e-6 * (1 + abs(v)) for v in found):
+            found.append(complex(wi))
+    return found
+
+
 def principal_poles(den) -> np.ndarray:
     """Zeros of D(s) = Σ a s^α on the principal sheet (−π < arg s < π), s = 0 excluded.
 
@@ -221,34 +250,15 @@ def principal_poles(den) -> np.ndarray:
     if len(terms) == 1:
         return np.zeros(0, complex)
     orders = [o for _, o in terms]
-    q, powers = _seed_order(orders)
-    coefficients = np.zeros(max(powers) + 1)
-    for (c, _), k in zip(terms, powers, strict=True):
-        coefficients[max(powers) - k] += c
-    lam = np.roots(np.trim_zeros(coefficients, "f")).astype(complex)
-    lam = lam[lam != 0]
-    # s = λ^{1/q} on every branch that lands on the principal sheet (several when q > 1)
-    turns = np.arange(-math.ceil(q / 2) - 1, math.ceil(q / 2) + 2)
-    angles = (np.angle(lam)[:, None] + 2 * math.pi * turns[None, :]).ravel()
-    moduli = np.repeat(np.abs(lam), turns.size)
-    keep = np.abs(angles) < q * math.pi * 1.05
-    w = np.log(moduli[keep]) / q + 1j * angles[keep] / q
-    exact = all(abs(k * q - o) <= 1e-12 * max(1.0, o) for k, o in zip(powers, orders, strict=True))
-    steps = [1.0] if exact else list(np.linspace(0.2, 1.0, 5))
-    for tau in steps:
-        stage = [(c, k * q + tau * (o - k * q)) for (c, o), k in zip(terms, powers, strict=True)]
-        w = _newton(stage, w)
-    w = w[np.isfinite(w) & (np.abs(w.imag) < math.pi)]
-    found: list[complex] = []
-    residual = np.abs(_polar(terms, np.exp(w.real), w.imag))
-    scale = np.sum(np.abs([c for c, _ in terms])[:, None] * np.exp(np.outer(orders, w.real)), 0)
-    for wi in w[residual <= 1e-7 * scale]:  # a double zero is found to about sqrt(eps)
-        if all(abs(wi - v) > 1e-6 * (1 + abs(v)) for v in found):
-            found.append(complex(wi))
     count = principal_zero_count(den)
-    if found and len(found) != count:  # repeated zeros: count each by a small circle
-        found = [v for v in found for _ in range(_multiplicity(terms, v, found))]
-    if len(found) != count:
+    found: list[complex] = []
+    for degree in _SEED_DEGREES:  # a finer seed when the coarse one misses poles
+        found = _search(terms, orders, degree)
+        if found and len(found) != count:  # repeated zeros: count each by a small circle
+            found = [v for v in found for _ in range(_multiplicity(terms, v, found))]
+        if len(found) == count:
+            break
+    else:
         raise RuntimeError(
             f"inverse Laplace: found {len(found)} poles on the principal sheet, "
             f"the argument principle counts {count}"
@@ -356,7 +366,13 @@ def _cut_integral(num, den, t: np.ndarray, poles: np.ndarray) -> np.ndarray:
     n_tail = int(45.0 / (delta * dx)) + 1
     x = x_mid + dx * np.arange(-n_tail, max(int((x_hi - x_mid) / dx), 0) + 2)
     r = np.exp(x)
-    weights = (_polar(num, r, -math.pi) / _polar(den, r, -math.pi)).imag * r * dx / math.pi
+    # The ratio is unchanged when every order drops by the lowest one of D, and then neither
+    # side underflows at tiny r.
+    low = min(o for _, o in den)
+    ratio = _polar([(c, o - low) for c, o in num], r, -math.pi) / _polar(
+        [(c, o - low) for c, o in den], r, -math.pi
+    )
+    weights = ratio.imag * r * dx / math.pi
     main = x >= x_mid
     values = np.exp(-np.outer(positive, r[main])) @ weights[main]
     tail_w, tail_r = weights[~main], r[~main]

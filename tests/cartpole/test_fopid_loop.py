@@ -119,3 +119,34 @@ def test_a_fractional_integral_leaves_a_slow_unstable_pole():
     result = fopid_rejection(controller).to_dict()
     assert result["stable"] is False and result["closed_loop_poles"] is None
     assert result["settling_time"] is None  # not claimed for an unstable loop
+
+
+def test_exact_route_at_integer_orders_is_python_controls_continuous_loop():
+    # Inverse Laplace transforms of the loop's outputs against chapter 7's ct.forced_response
+    # route: max relative differences 8.4e-12 (x), 3.0e-13 (ẋ), 1.1e-11 (θ), 4.0e-13 (θ̇),
+    # 6.1e-15 (F).
+    reference = cartpole.disturbance_rejection(PID(*GAINS)).response
+    exact = simulate_fopid_pulse(FOPID(*GAINS), method="exact")
+    for i in range(5):
+        scale = np.max(np.abs(reference.outputs[i]))
+        assert np.max(np.abs(exact.outputs[i] - reference.outputs[i])) < 4e-11 * scale
+
+
+def test_direct_solver_converges_to_the_exact_response():
+    # (λ, μ) = (0.35, 1.1): max |θ_direct − θ_exact| / max |θ| = 1.09e-3, 2.96e-4, 8.18e-5 at
+    # h = 1, 0.5, 0.25 ms (order 1.9).
+    c = FOPID(*GAINS, 0.35, 1.1)
+    exact = simulate_fopid_pulse(c, method="exact")
+    scale = np.max(np.abs(_theta(exact)))
+    errors = []
+    for h in (1e-3, 5e-4, 2.5e-4):
+        run = simulate_fopid_pulse(c, time_step=h)
+        theta = np.interp(exact.time, run.time, _theta(run))
+        errors.append(np.max(np.abs(theta - _theta(exact))) / scale)
+    assert errors[0] < 3.3e-3
+    assert np.log2(errors[1] / errors[2]) == pytest.approx(1.86, abs=0.15)
+
+
+def test_exact_route_refuses_what_it_cannot_do():
+    with pytest.raises(ValueError, match="linear loop from rest"):
+        simulate_fopid_pulse(FOPID(*GAINS), method="exact", nonlinear=True)
