@@ -406,11 +406,12 @@ def _cartpole(args) -> int:
         f"  cart velocity      {_format_value(summary['cart_velocity'], 'm/s')} at the end "
         f"(largest |x| {_format_value(summary['cart_excursion'], 'm', 3)})"
     )
-    print(
-        f"  rise time          {_format_value(summary['rise_time'], 's', 4)} (10-90 % of |theta|)"
-    )
-    criteria = [_format_value(summary[k], u) for k, u in (("iae", "rad s"), ("ise", "rad^2 s"))]
-    criteria.append(_format_value(summary["itae"], "rad s^2"))
+    rise = _format_value(summary["rise_time"], "s", 4)
+    print(f"  rise time          {rise} (10-90 % of |theta| to its first peak)")
+    units = {"iae": "rad s", "ise": "rad^2 s", "itae": "rad s^2"}
+    criteria = [
+        "n/a" if summary[k] is None else f"{summary[k]:.4e} {unit}" for k, unit in units.items()
+    ]
     print(f"  IAE, ISE, ITAE     {', '.join(criteria)}")
     if summary["diverged"]:
         print(
