@@ -62,6 +62,7 @@ from .fopid_loop import (
     FopidRejection,
     angle_loop_transfer_function,
     fopid_rejection,
+    pulse_angle,
     simulate_fopid_pulse,
 )
 from .lqr_baseline import (
@@ -166,6 +167,7 @@ __all__ = [
     "FopidRejection",
     "angle_loop_transfer_function",
     "fopid_rejection",
+    "pulse_angle",
     "simulate_fopid_pulse",
     "FeedbackLaw",
     "TransferFunctionController",

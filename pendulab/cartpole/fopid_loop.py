@@ -61,6 +61,7 @@ __all__ = [
     "angle_loop_transfer_function",
     "FopidRejection",
     "fopid_rejection",
+    "pulse_angle",
 ]
 
 #: The time-domain methods of :func:`simulate_fopid_pulse`.
@@ -245,21 +246,8 @@ def _polynomial_terms(coefficients) -> list[tuple[float, float]]:
     return [(float(v), float(degree - i)) for i, v in enumerate(c) if abs(v) > tiny]
 
 
-def _exact_linear(c: FOPID, params, t, pulse_force, pulse_width):
-    """Every output of the linear loop from the pulse, by exact inverse Laplace transforms.
-
-    With the plant's outputs N_i(s)/D(s) over one common denominator (its
-    state space), the loop's outputs from the disturbance are N_i s^λ / Δ and
-    the force −N_θ (kp s^λ + ki + kd s^{λ+μ}) / Δ, with
-    Δ = D s^λ + N_θ (kp s^λ + ki + kd s^{λ+μ}): no factor to cancel between
-    separately formed transfer functions.
-    """
-    from ..fractional.laplace_inversion import inverse_laplace
-
-    h = t[1] - t[0]
-    shift = int(round(pulse_width / h))
-    if pulse_width and abs(shift * h - pulse_width) > 1e-9 * pulse_width:
-        raise ValueError("method='exact' needs the pulse width to be a whole number of steps")
+def _loop_terms(c: FOPID, params):
+    """Numerators N_x, N_ẋ, N_θ, N_θ̇ and the force's, over Δ, in (coefficient, order) pairs."""
     ss = linear_state_space(params)
     A, B = np.asarray(ss.A), np.asarray(ss.B)
     numerators = []
@@ -274,13 +262,72 @@ def _exact_linear(c: FOPID, params, t, pulse_force, pulse_width):
     ]
     responses = [[(a, o + c.lam) for a, o in n] for n in numerators]
     responses.append([(-a * b, o + p) for a, o in n_theta for b, p in controller])
-    outputs = []
-    for num in responses:
-        system = _strip_origin(FractionalTF(num, delta))
-        step = inverse_laplace(system.num, [(a, o + 1.0) for a, o in system.den], t)
-        delayed = np.zeros_like(step)
-        delayed[shift:] = step[: len(t) - shift]
-        outputs.append(pulse_force * (step - delayed))
+    return responses, delta
+
+
+def _pulse_response(num, delta, t, pulse_width: float, pulse_force: float) -> np.ndarray:
+    """The pulse response, pulse_force (S(t) − S(t − w)), S exact: any grid, any width."""
+    from ..fractional.laplace_inversion import inverse_laplace
+
+    system = _strip_origin(FractionalTF(num, delta))
+    late = t - pulse_width
+    times = np.concatenate([t, late[late > 0]])
+    step = inverse_laplace(system.num, [(a, o + 1.0) for a, o in system.den], times)
+    delayed = np.zeros_like(t)
+    delayed[late > 0] = step[t.size :]
+    return pulse_force * (step[: t.size] - delayed)
+
+
+def pulse_angle(
+    controller: FOPID,
+    t,
+    params: CartPoleParameters = THESIS_PARAMETERS,
+    *,
+    pulse_force: float = PULSE_FORCE,
+    pulse_width: float = PULSE_WIDTH,
+) -> np.ndarray:
+    """θ(t) of the linear loop after the pulse, exactly (one inverse Laplace transform).
+
+    The fast path for sweeps and tuning: no time step, so a coarse grid is as
+    exact as a fine one at its samples (the metrics between samples are
+    another matter).
+
+    Parameters
+    ----------
+    controller : FOPID
+        The angle controller.
+    t : array_like
+        Increasing times from 0 (s), any spacing.
+    params : CartPoleParameters
+        The cart-pole's parameters.
+    pulse_force : float, default 1000
+        Height of the pulse (N).
+    pulse_width : float, default 0.001
+        Its duration (s).
+
+    Returns
+    -------
+    numpy.ndarray
+        θ (rad) at ``t``.
+    """
+    t = np.asarray(t, float)
+    if t.ndim != 1 or t.size < 2 or t[0] != 0 or np.any(np.diff(t) <= 0):
+        raise ValueError("pulse_angle: t must be an increasing 1-D grid starting at 0 s")
+    responses, delta = _loop_terms(controller, params)
+    return _pulse_response(responses[_THETA], delta, t, pulse_width, pulse_force)
+
+
+def _exact_linear(c: FOPID, params, t, pulse_force, pulse_width):
+    """Every output of the linear loop from the pulse, by exact inverse Laplace transforms.
+
+    With the plant's outputs N_i(s)/D(s) over one common denominator (its
+    state space), the loop's outputs from the disturbance are N_i s^λ / Δ and
+    the force −N_θ (kp s^λ + ki + kd s^{λ+μ}) / Δ, with
+    Δ = D s^λ + N_θ (kp s^λ + ki + kd s^{λ+μ}): no factor to cancel between
+    separately formed transfer functions.
+    """
+    responses, delta = _loop_terms(c, params)
+    outputs = [_pulse_response(num, delta, t, pulse_width, pulse_force) for num in responses]
     return np.column_stack(outputs[:4]), outputs[4]
 
 
