@@ -8,7 +8,11 @@
   transfer function with real orders (exact frequency response, algebra,
   Matignon stability, Oustaloup approximation, exact commensurate responses);
 * :mod:`~pendulab.fractional.oustaloup`: the Oustaloup and refined Oustaloup
-  approximations of ``s^gamma`` as python-control transfer functions;
+  approximations of ``s^gamma`` as python-control transfer functions or, for
+  simulation, modal state spaces;
+* :mod:`~pendulab.fractional.oustaloup_realization`: Oustaloup-approximated
+  fractional systems, sums of terms (a FOPID) and loops realized as state
+  spaces without expanded polynomials, and closed-loop poles by eigenvalues;
 * :mod:`~pendulab.fractional.matignon`: Matignon's stability test in ``lambda = s^q``;
 * :mod:`~pendulab.fractional.commensurate_response`: step and impulse responses of
   commensurate systems, exactly, by Mittag-Leffler partial fractions;
@@ -68,8 +72,15 @@ from .operators import (
     grunwald_letnikov_weights,
     riemann_liouville,
 )
-from .oustaloup import oustaloup, oustaloup_zpk
+from .oustaloup import oustaloup, oustaloup_ss, oustaloup_zpk
 from .oustaloup_error import OustaloupError, error_summary, error_table
+from .oustaloup_realization import (
+    closed_loop_poles,
+    derivative_outputs,
+    fractional_tf_ss,
+    oustaloup_loop,
+    oustaloup_terms_ss,
+)
 from .power_functions import PowerSum
 from .state_space import EIGENVECTOR_CONDITION_LIMIT, FractionalStateSpace
 from .transfer_function import FractionalTF
@@ -118,4 +129,10 @@ __all__ = [
     "DiscreteFOPID",
     "L1Derivative",
     "ProductTrapezoid",
+    "oustaloup_ss",
+    "closed_loop_poles",
+    "derivative_outputs",
+    "fractional_tf_ss",
+    "oustaloup_loop",
+    "oustaloup_terms_ss",
 ]

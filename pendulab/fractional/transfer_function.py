@@ -21,6 +21,7 @@ from .forced_response import zoh_forced_response
 from .laplace_inversion import inverse_laplace, pole_region_stable, principal_poles
 from .matignon import matignon_stable
 from .oustaloup import oustaloup_zpk
+from .oustaloup_realization import fractional_tf_ss
 
 __all__ = ["FractionalTF"]
 
@@ -462,8 +463,13 @@ class FractionalTF:
 
     # -- approximation --------------------------------------------------------------
     def to_oustaloup(
-        self, omega_low: float, omega_high: float, order: int, refined: bool = False
-    ) -> ct.TransferFunction:
+        self,
+        omega_low: float,
+        omega_high: float,
+        order: int,
+        refined: bool = False,
+        form: str = "tf",
+    ) -> ct.TransferFunction | ct.StateSpace:
         """Integer-order approximation by Oustaloup filters.
 
         Each s^γ becomes s^⌊γ⌋ times the Oustaloup filter of s^(γ-⌊γ⌋)
@@ -473,6 +479,14 @@ class FractionalTF:
         result's degree is (number of distinct fractional parts) ×
         (2N + 1) plus the integer orders.
 
+        ``form="tf"`` expands that into python-control's polynomial transfer
+        function: fine for frequency responses, but its time responses fail
+        on wide bands (NaN on 1e-4…1e6 rad/s with N = 10). ``form="ss"``
+        realizes the same approximation as a state space from modal filters
+        and integrators, with no polynomial
+        (:func:`~pendulab.fractional.oustaloup_realization.fractional_tf_ss`):
+        use it to simulate and for closed-loop poles.
+
         Parameters
         ----------
         omega_low, omega_high : float
@@ -481,12 +495,18 @@ class FractionalTF:
             N of each filter.
         refined : bool, optional
             Use refined Oustaloup filters.
+        form : {"tf", "ss"}, optional
+            Transfer function (default) or state space.
 
         Returns
         -------
-        control.TransferFunction
+        control.TransferFunction or control.StateSpace
             The approximation.
         """
+        if form not in ("tf", "ss"):
+            raise ValueError(f"FractionalTF.to_oustaloup: form must be 'tf' or 'ss', got {form!r}")
+        if form == "ss":
+            return fractional_tf_ss(self.num, self.den, omega_low, omega_high, order, refined)
         groups: dict[float, tuple[np.ndarray, np.ndarray]] = {}
         for _, o in self.num + self.den:
             frac = round(o - math.floor(o), _ORDER_DECIMALS)

@@ -136,3 +136,17 @@ def test_bad_terms(num, den):
     with pytest.raises(ValueError) as info:
         FractionalTF(num, den)
     assert "\n" not in str(info.value)
+
+
+def test_to_oustaloup_state_space_is_the_same_approximation():
+    g = FractionalTF.parse("(0.3 s^0.4 + 1)/(0.8 s^2.2 + 0.5 s^0.9 + 1)")
+    for refined, measured in [(False, 2.3e-13), (True, 5.3e-12)]:
+        ss = g.to_oustaloup(1e-3, 1e3, 5, refined, form="ss")
+        tf = g.to_oustaloup(1e-3, 1e3, 5, refined)
+        assert isinstance(ss, ct.StateSpace) and isinstance(tf, ct.TransferFunction)
+        assert ss.nstates == len(tf.den[0][0]) - 1  # same degree, no polynomial expanded
+        # the polynomials' frequency response is accurate on this band; measured as listed
+        ratio = ss(1j * OMEGA) / tf(1j * OMEGA)
+        assert np.max(np.abs(ratio - 1)) < 3 * measured
+    with pytest.raises(ValueError, match="form"):
+        g.to_oustaloup(1e-3, 1e3, 5, form="zpk")

@@ -2,11 +2,14 @@
 
 from __future__ import annotations
 
+import warnings
+
 import control as ct
+import mpmath
 import numpy as np
 import pytest
 
-from pendulab.fractional.oustaloup import oustaloup, oustaloup_zpk
+from pendulab.fractional.oustaloup import oustaloup, oustaloup_ss, oustaloup_zpk
 from pendulab.fractional.transfer_function import FractionalTF
 
 # one decade inside the band [1e-2, 1e2]
@@ -116,6 +119,90 @@ def test_integer_parts_stay_exact():
     assert len(approx.poles()) == 2 + 11  # s^2 exact plus one 11-pole filter
 
 
+def _factored(gamma, band, order, refined, s):
+    zeros, poles, gain = oustaloup_zpk(gamma, *band, order, refined)
+    return np.array([gain * np.prod((x - zeros) / (x - poles)) for x in s]), gain
+
+
+@pytest.mark.parametrize("refined", [False, True])
+@pytest.mark.parametrize(("band", "order"), [((1e-4, 1e4), 5), ((1e-4, 1e6), 10)])
+@pytest.mark.parametrize("gamma", [-0.9, -0.5, 0.5, 0.9])
+def test_state_space_matches_factors_to_rounding(gamma, band, order, refined):
+    """Modal realization against the zpk product on the band (161 frequencies)."""
+    w = np.logspace(np.log10(band[0]), np.log10(band[1]), 161)
+    exact, gain = _factored(gamma, band, order, refined, 1j * w)
+    system = oustaloup_ss(gamma, *band, order, refined)
+    assert system.nstates == len(oustaloup_zpk(gamma, *band, order, refined)[1])
+    assert np.count_nonzero(system.A - np.diag(np.diag(system.A))) == 0  # diagonal A
+    error = np.abs(system(1j * w) / exact - 1)
+    # rounding of D u + C x with D = ω_h^γ (gain at infinity) against |H(jω)|: γ < 0 measured
+    # <= 2.0e-15 (9.2 eps); γ > 0 measured <= 4.1 eps (ω_h^γ / |H|), 1.2e-12 for γ = 0.5 on
+    # 1e-4…1e4, 2.9e-6 at the low edge for γ = 0.9 refined on 1e-4…1e6
+    eps = np.finfo(float).eps
+    assert np.all(error <= 30 * eps * np.maximum(1.0, abs(gain) / np.abs(exact)))
+
+
+def test_state_space_frequency_response_1e12_on_chapter_band():
+    w = np.logspace(-4, 4, 161)
+    for gamma in (0.5, -0.5):
+        exact, _ = _factored(gamma, (1e-4, 1e4), 5, False, 1j * w)
+        error = np.max(np.abs(oustaloup_ss(gamma, 1e-4, 1e4, 5)(1j * w) / exact - 1))
+        # measured 1.2e-12 (γ = 0.5) and 1.4e-15 (γ = -0.5)
+        assert error < (4e-12 if gamma > 0 else 5e-15)
+
+
+def _mp_step(gamma, band, order, refined, t):
+    """Step response of the rational filter by partial fractions, 50 digits."""
+    zeros, poles, gain = oustaloup_zpk(gamma, *band, order, refined)
+    with mpmath.workdps(50):
+        z = [mpmath.mpf(float(x)) for x in zeros]
+        p = [mpmath.mpf(float(x)) for x in poles]
+        residues = []
+        for j, pj in enumerate(p):
+            r = mpmath.mpf(gain)
+            for zi in z:
+                r *= pj - zi
+            for i, pi in enumerate(p):
+                if i != j:
+                    r /= pj - pi
+            residues.append(r)
+        out = []
+        for ti in t:
+            ti = mpmath.mpf(float(ti))
+            y = mpmath.mpf(gain)
+            for r, pj in zip(residues, p, strict=True):
+                y += r * ti if pj == 0 else r * (mpmath.exp(pj * ti) - 1) / pj
+            out.append(float(y))
+    return np.array(out)
+
+
+@pytest.mark.parametrize("refined", [False, True])
+@pytest.mark.parametrize("gamma", [-0.5, 0.5, 0.9])
+def test_state_space_step_exact_where_transfer_function_fails(gamma, refined):
+    """1e-4…1e6 rad/s, N = 10: 5 s at 1 ms and 2000 s at 1 s."""
+    band = (1e-4, 1e6)
+    for dt, n in [(1e-3, 5001), (1.0, 2001)]:
+        t = np.arange(n) * dt
+        exact = _mp_step(gamma, band, 10, refined, t[::50])
+        y = ct.step_response(oustaloup_ss(gamma, *band, 10, refined), t).outputs[::50]
+        # measured <= 4.0e-14 of the largest value (γ = -0.5), <= 8.6e-16 for γ > 0
+        assert np.max(np.abs(y - exact)) < 2e-13 * np.max(np.abs(exact))
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            y_tf = ct.step_response(oustaloup(gamma, *band, 10, refined), t).outputs
+        assert not np.all(np.isfinite(y_tf))  # the companion form overflows: NaN
+
+
+def test_form_keyword():
+    ss = oustaloup(0.3, 1e-2, 1e2, 3, form="ss")
+    assert isinstance(ss, ct.StateSpace)
+    assert isinstance(oustaloup(0.3, 1e-2, 1e2, 3), ct.TransferFunction)
+    np.testing.assert_array_equal(ss.A, oustaloup_ss(0.3, 1e-2, 1e2, 3).A)
+    assert oustaloup_ss(0.0, 1e-2, 1e2, 3).nstates == 0  # s^0 = 1
+    with pytest.raises(ValueError, match="form"):
+        oustaloup(0.3, 1e-2, 1e2, 3, form="zpk")
+
+
 @pytest.mark.parametrize(
     "args",
     [
@@ -129,6 +216,7 @@ def test_integer_parts_stay_exact():
     ],
 )
 def test_bad_input_is_one_line_value_error(args):
-    with pytest.raises(ValueError) as info:
-        oustaloup(*args)
-    assert "\n" not in str(info.value) and "oustaloup" in str(info.value)
+    for build in (oustaloup, oustaloup_ss):
+        with pytest.raises(ValueError) as info:
+            build(*args)
+        assert "\n" not in str(info.value) and "oustaloup" in str(info.value)
