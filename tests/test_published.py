@@ -511,6 +511,7 @@ def test_consistency_table_of_the_thesis():
         published.thesis_pid,
         published.thesis_calculus,
         published.thesis_systems,
+        published.thesis_fopid,
     )
     assert len(table.frame) == sum(len(m.consistency_checks()) for m in modules)
     with pytest.raises(ValueError, match="unknown document"):

@@ -11,7 +11,7 @@ published numbers, which is how the documents' internal errors are found.
 * :mod:`~pendulab.published.tables`: the book's published-vs-reproduced tables.
 """
 
-from . import thesis_calculus, thesis_model, thesis_pid, thesis_systems
+from . import thesis_calculus, thesis_fopid, thesis_model, thesis_pid, thesis_systems
 from .lab_report import consistency_checks
 from .lab_report import state_space as lab_report_state_space
 from .lab_report import transfer_function as lab_report_transfer_function
@@ -68,8 +68,8 @@ def consistency_table(
     document : str, default LAB_REPORT
         :data:`LAB_REPORT` (:func:`consistency_checks`) or :data:`THESIS` (the
         checks of :mod:`~pendulab.published.thesis_model`,
-        :mod:`~pendulab.published.thesis_pid`, :mod:`~pendulab.published.thesis_calculus`
-        and :mod:`~pendulab.published.thesis_systems`).
+        :mod:`~pendulab.published.thesis_pid`, :mod:`~pendulab.published.thesis_calculus`,
+        :mod:`~pendulab.published.thesis_systems` and :mod:`~pendulab.published.thesis_fopid`).
     label : str, optional
         MyST target name.
     caption : str
@@ -87,6 +87,7 @@ def consistency_table(
             *thesis_pid.consistency_checks(section),
             *thesis_calculus.consistency_checks(section),
             *thesis_systems.consistency_checks(section),
+            *thesis_fopid.consistency_checks(section),
         ]
     else:
         raise ValueError(f"unknown document {document!r}; expected {LAB_REPORT!r} or {THESIS!r}")

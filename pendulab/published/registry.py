@@ -2,7 +2,14 @@
 
 from __future__ import annotations
 
-from . import lab_report, thesis_calculus, thesis_model, thesis_pid, thesis_systems
+from . import (
+    lab_report,
+    thesis_calculus,
+    thesis_fopid,
+    thesis_model,
+    thesis_pid,
+    thesis_systems,
+)
 from .values import PublishedClaim, PublishedValue
 
 __all__ = ["VALUES", "CLAIMS", "get", "value"]
@@ -14,6 +21,7 @@ VALUES: dict[str, PublishedValue] = {
     **thesis_pid.VALUES,
     **thesis_calculus.VALUES,
     **thesis_systems.VALUES,
+    **thesis_fopid.VALUES,
 }
 
 #: Every published claim, by key.
@@ -23,6 +31,7 @@ CLAIMS: dict[str, PublishedClaim] = {
     **thesis_pid.CLAIMS,
     **thesis_calculus.CLAIMS,
     **thesis_systems.CLAIMS,
+    **thesis_fopid.CLAIMS,
 }
 
 
