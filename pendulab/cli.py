@@ -597,11 +597,13 @@ def _add_cartpole(commands, json_help: str) -> None:
     )
     cartpole.add_argument(
         "--method",
-        choices=("direct", "discrete", "exact"),
+        choices=("direct", "discrete", "exact", "oustaloup"),
         default="direct",
         help="for fractional orders: 'direct' solves the loop in the time domain by product "
         "integration (default; the only one with --nonlinear); 'discrete' runs the sampled "
-        "Grunwald-Letnikov controller; 'exact' inverts the linear loop's Laplace transforms",
+        "Grunwald-Letnikov controller; 'exact' inverts the linear loop's Laplace transforms; "
+        "'oustaloup' replaces each fractional power by an Oustaloup filter (N = 5, "
+        "1e-3 to 1e3 rad/s)",
     )
     cartpole.add_argument("--json", action="store_true", help=json_help)
     cartpole.set_defaults(handler=_cartpole)

@@ -37,6 +37,7 @@ import numpy as np
 from scipy.linalg import expm
 
 from ..fractional.fopid import FOPID, L1Derivative, ProductTrapezoid
+from ..fractional.oustaloup_realization import oustaloup_terms_ss
 from ..fractional.transfer_function import FractionalTF
 from ..metrics import integral_criteria, rise_time
 from .angle_loop import (
@@ -45,8 +46,10 @@ from .angle_loop import (
     T_FINAL,
     TIME_STEP,
     DisturbanceRejection,
+    simulate_pulse,
     summarize_pulse,
 )
+from .feedback_law import FeedbackLaw
 from .model import (
     THESIS_PARAMETERS,
     CartPoleParameters,
@@ -62,7 +65,14 @@ __all__ = [
     "FopidRejection",
     "fopid_rejection",
     "pulse_angle",
+    "oustaloup_law",
+    "OUSTALOUP_BAND",
+    "OUSTALOUP_ORDER",
 ]
+
+#: The Oustaloup route's default band (rad/s) and order N: issue 10's cross-check.
+OUSTALOUP_BAND = (1e-3, 1e3)
+OUSTALOUP_ORDER = 5
 
 #: The time-domain methods of :func:`simulate_fopid_pulse`.
 METHODS = ("direct", "discrete", "exact")
@@ -532,8 +542,11 @@ def fopid_rejection(
         The angle controller.
     params : CartPoleParameters
         The cart-pole's parameters.
-    method : {"direct", "discrete", "exact"}
-        The time-domain method.
+    method : {"direct", "discrete", "exact", "oustaloup"}
+        The time-domain method; ``"oustaloup"`` simulates
+        :func:`oustaloup_law` (N = 5 on 1e-3…1e3 rad/s) with chapter 7's
+        exact linear route or its nonlinear solver. Stability is always
+        decided on the exact loop.
     nonlinear : bool, default False
         Simulate the nonlinear plant.
     t_final : float, default 5
@@ -549,15 +562,26 @@ def fopid_rejection(
         The response's numbers; stability from the exact loop, by Matignon's
         test where the orders are commensurate.
     """
-    response = simulate_fopid_pulse(
-        controller,
-        params,
-        method=method,
-        nonlinear=nonlinear,
-        t_final=t_final,
-        time_step=time_step,
-        **options,
-    )
+    if method == "oustaloup":
+        if options:
+            raise ValueError(f"method='oustaloup' takes no {', '.join(options)}")
+        response = simulate_pulse(
+            oustaloup_law(controller),
+            params,
+            nonlinear=nonlinear,
+            t_final=t_final,
+            time_step=time_step,
+        )
+    else:
+        response = simulate_fopid_pulse(
+            controller,
+            params,
+            method=method,
+            nonlinear=nonlinear,
+            t_final=t_final,
+            time_step=time_step,
+            **options,
+        )
     loop = angle_loop_transfer_function(controller, params)
     stable = loop.is_stable()
     poles = loop.poles() if controller.is_integer else np.zeros(0, complex)
@@ -585,4 +609,56 @@ def fopid_rejection(
         itae=criteria["itae"],
         stability_method=loop.stability_method(),
         method=method,
+    )
+
+
+def oustaloup_law(
+    controller: FOPID,
+    band: tuple[float, float] = OUSTALOUP_BAND,
+    order: int = OUSTALOUP_ORDER,
+    refined: bool = False,
+) -> FeedbackLaw:
+    """The FOPID with each fractional power replaced by an Oustaloup filter, as a feedback law.
+
+    The rational route of the thesis (and FOMCON): Kp + Ki F_{−λ} + Kd F_{μ−n}
+    s^n with modal Oustaloup filters
+    (:func:`~pendulab.fractional.oustaloup_realization.oustaloup_terms_ss`);
+    the integer part of the derivative, n ≤ 1, acts on the measured θ̇ (the
+    derivative on the measurement), so no improper term is realized.
+
+    Parameters
+    ----------
+    controller : FOPID
+        The controller, μ < 2.
+    band : (float, float), default (1e-3, 1e3)
+        The filters' band (rad/s).
+    order : int, default 5
+        N of each filter (2N + 1 pole–zero pairs).
+    refined : bool, default False
+        Refined Oustaloup filters.
+
+    Returns
+    -------
+    FeedbackLaw
+        For :func:`~pendulab.cartpole.angle_loop.disturbance_rejection`.
+    """
+    if controller.mu >= 2:
+        raise ValueError("oustaloup_law: mu must be below 2 (the state gives only θ̇)")
+    c = controller
+    terms = [(c.kp, 0.0), (c.ki, -c.lam), (c.kd, c.mu)]
+    system = oustaloup_terms_ss([t for t in terms if t[0] != 0], *band, order, refined)
+    # inputs: e = -θ and, when present, ė = -θ̇
+    select = np.zeros((system.ninputs, 4))
+    select[0, _THETA] = -1.0
+    if system.ninputs > 1:
+        select[1, _RATE] = -1.0
+    A, B = np.asarray(system.A, float), np.asarray(system.B, float)
+    C, D = np.asarray(system.C, float), np.asarray(system.D, float)
+    return FeedbackLaw(
+        A.reshape(system.nstates, system.nstates),
+        B.reshape(system.nstates, system.ninputs) @ select,
+        C.reshape(1, system.nstates),
+        D.reshape(1, system.ninputs) @ select,
+        # python-control refuses '.' in system names: the orders are in the controller's name
+        name=f"Oustaloup FOPID, N = {order}",
     )

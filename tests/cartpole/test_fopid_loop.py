@@ -162,3 +162,20 @@ def test_pulse_angle_is_exact_on_any_grid():
     theta = pulse_angle(FOPID(*GAINS), t)
     expected = reference.outputs[2][::100]
     assert np.max(np.abs(theta - expected)) < 4e-11 * np.max(reference.outputs[2])
+
+
+def test_oustaloup_route_agrees_with_the_direct_solver_on_the_thesis_setup():
+    # N = 5 on 1e-3..1e3 rad/s, simulated by chapter 7's exact linear route, against the
+    # direct solver at 1 ms for (0.35, 1.1): peak −0.050 %, undershoot −0.41 % (against the
+    # exact route: −0.055 % and −0.41 %). The issue asks for 1 %.
+    from pendulab.cartpole.fopid_loop import fopid_rejection
+
+    c = FOPID(*GAINS, 0.35, 1.1)
+    oustaloup = fopid_rejection(c, method="oustaloup").rejection
+    direct = fopid_rejection(c).rejection
+    assert oustaloup.peak == pytest.approx(direct.peak, rel=0.01)
+    assert oustaloup.undershoot == pytest.approx(direct.undershoot, rel=0.01)
+    # The integer PID needs no filter: the route is then chapter 7's loop (measured 4e-14).
+    assert fopid_rejection(FOPID(*GAINS), method="oustaloup").rejection.peak == pytest.approx(
+        cartpole.disturbance_rejection(PID(*GAINS)).peak, rel=1e-12
+    )
