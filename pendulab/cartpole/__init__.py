@@ -62,6 +62,7 @@ from .fopid_loop import (
     FopidRejection,
     angle_loop_transfer_function,
     fopid_rejection,
+    oustaloup_law,
     pulse_angle,
     simulate_fopid_pulse,
 )
@@ -168,6 +169,7 @@ __all__ = [
     "angle_loop_transfer_function",
     "fopid_rejection",
     "pulse_angle",
+    "oustaloup_law",
     "simulate_fopid_pulse",
     "FeedbackLaw",
     "TransferFunctionController",
