@@ -15,7 +15,11 @@ exact:
   branch point (the final value of a step response);
 * the integral along the cut is computed with the trapezoidal rule in
   x = log r, which converges exponentially for these integrands, and its
-  small-r tail by moments.
+  small-r tail by moments. When a zero of D sits near the cut (a pole just
+  beyond the principal sheet makes the integrand a narrow peak there), the
+  contour is two rays arg s = ±θ inside the sheet instead, θ = π − δ kept
+  away from every pole, with the poles |arg p| < θ as residues and the
+  small circle at the origin contributing L θ/π.
 
 When every order is an integer there is no cut, and f is the sum of the
 residues at all poles (s = 0 included). Repeated or clustered poles are
@@ -347,13 +351,56 @@ def _low_order_limit(num, den) -> tuple[float, float]:
     return 1.0 + b[1] - a[1], b[0] / a[0]
 
 
-def _cut_integral(num, den, t: np.ndarray, poles: np.ndarray) -> np.ndarray:
-    """(1/π) ∫_0^∞ e^{−rt} Im F(r e^{−iπ}) dr at every t > 0 (trapezoid in x = log r)."""
+_RAY_OFFSETS = (0.3, 0.25, 0.35, 0.2, 0.4, 0.15, 0.45, 0.1, 0.5)  # δ tried for the rays (rad)
+
+
+def _cut_is_clear(den, poles: np.ndarray) -> bool:
+    """Whether no zero of D lies near the cut, so that the integral can run along it.
+
+    No principal pole within 0.3 rad of the cut, and |D| along the cut nowhere
+    below 5 % of the sum of its terms' magnitudes (a zero just beyond the
+    sheet makes it dip).
+    """
+    if poles.size and float(np.min(math.pi - np.abs(np.angle(poles)))) < 0.3:
+        return False
+    low = min(o for _, o in den)
+    terms = [(c, o - low) for c, o in den]
+    r = np.logspace(-8, 8, 1601)
+    value = np.abs(_polar(terms, r, math.pi))
+    size = np.sum([abs(c) * r**o for c, o in terms], axis=0)
+    return bool(np.min(value / size) > 0.05)
+
+
+def _ray_angle(poles: np.ndarray) -> float:
+    """θ = π − δ for the rays of the Hankel contour, kept away from every pole's angle.
+
+    Rays inside the cut keep the integrand smooth when a pole sits just beyond
+    the principal sheet, right against the cut, where it would make the
+    integrand along the cut itself a narrow peak.
+    """
+    angles = np.abs(np.angle(poles)) if poles.size else np.zeros(0)
+    best, clearance = math.pi - _RAY_OFFSETS[0], -1.0
+    for delta in _RAY_OFFSETS:
+        theta = math.pi - delta
+        gap = float(np.min(np.abs(angles - theta))) if angles.size else math.pi
+        if gap >= 0.1:
+            return theta
+        if gap > clearance:
+            best, clearance = theta, gap
+    return best
+
+
+def _hankel_integral(num, den, t: np.ndarray, theta: float, poles: np.ndarray) -> np.ndarray:
+    """(1/π) ∫_0^∞ Im[F(r e^{iθ}) e^{t r e^{iθ}} e^{iθ}] dr at every t > 0, trapezoid in x = log r.
+
+    The two rays arg s = ±θ (π/2 < θ < π) and the small circle at the origin
+    replace the Bromwich line; the poles with |arg p| < θ are added apart.
+    """
     positive = t[t > 0]
     out = np.zeros(t.shape)
     if positive.size == 0:
         return out
-    gap = min((math.pi - abs(float(np.angle(p))) for p in poles), default=math.pi)
+    gap = min((abs(abs(float(np.angle(p))) - theta) for p in poles), default=math.pi)
     dx = min(0.05, gap / 5)
     orders = sorted({o for _, o in num} | {o for _, o in den})
     slopes = [b - a for a, b in zip(orders, orders[1:], strict=False) if b - a > 1e-12]
@@ -361,24 +408,31 @@ def _cut_integral(num, den, t: np.ndarray, poles: np.ndarray) -> np.ndarray:
     if e > 1e-12:
         slopes.append(e)
     delta = min(slopes, default=1.0)  # the integrand decays like r^delta as r -> 0
+    decay = -math.cos(theta)  # |e^{t r e^{iθ}}| = e^{−t r cos δ}
     x_mid = math.log(1e-2 / float(np.max(positive)))  # below it, r t < 0.01 for every t
-    x_hi = math.log(60.0 / float(np.min(positive)))  # above it, e^{-rt} < e^{-60}
-    n_tail = int(45.0 / (delta * dx)) + 1
+    x_hi = math.log(60.0 / (decay * float(np.min(positive))))  # above it, < e^{-60}
+    n_tail = min(int(45.0 / (delta * dx)) + 1, int(690.0 / dx))  # r stays above 1e-300
     x = x_mid + dx * np.arange(-n_tail, max(int((x_hi - x_mid) / dx), 0) + 2)
     r = np.exp(x)
     # The ratio is unchanged when every order drops by the lowest one of D, and then neither
     # side underflows at tiny r.
     low = min(o for _, o in den)
-    ratio = _polar([(c, o - low) for c, o in num], r, -math.pi) / _polar(
-        [(c, o - low) for c, o in den], r, -math.pi
+    ratio = _polar([(c, o - low) for c, o in num], r, theta) / _polar(
+        [(c, o - low) for c, o in den], r, theta
     )
-    weights = ratio.imag * r * dx / math.pi
+    ray = -1.0 if theta == math.pi else np.exp(1j * theta)
+    weights = ratio * ray * r * dx
     main = x >= x_mid
-    values = np.exp(-np.outer(positive, r[main])) @ weights[main]
-    tail_w, tail_r = weights[~main], r[~main]
-    for k in range(12):  # e^{-rt} as its Taylor series where r t < 0.01
-        values += (-positive) ** k / math.factorial(k) * float(np.sum(tail_w * tail_r**k))
-    out[t > 0] = values
+    if theta == math.pi:  # along the cut itself: real exponentials, the fast path
+        values = np.exp(-np.outer(positive, r[main])) @ weights[main]
+    else:
+        values = np.exp(np.outer(positive, ray * r[main])) @ weights[main]
+    tail_w, tail_z = weights[~main], ray * r[~main]
+    power = np.ones_like(tail_z)
+    for k in range(12):  # e^{t z} as its Taylor series where |t z| < 0.01
+        values = values + positive**k / math.factorial(k) * complex(np.sum(tail_w * power))
+        power = power * tail_z
+    out[t > 0] = values.imag / math.pi
     return out
 
 
@@ -450,9 +504,13 @@ def inverse_laplace(num, den, t) -> np.ndarray:
         e, c = _low_order_limit(num, den) if num else (0.0, 0.0)
         poles = principal_poles(den)
         limit = c if abs(e) <= 1e-12 else 0.0
-        f = np.full(t.shape, limit, dtype=complex)
+        f = np.zeros(t.shape, dtype=complex)
         if num:
-            f += _residue_sum(num, den, poles, t, cut=True) + _cut_integral(num, den, t, poles)
+            theta = math.pi if _cut_is_clear(den, poles) else _ray_angle(poles)
+            inside = poles[np.abs(np.angle(poles)) < theta]
+            # the small circle at the origin spans 2θ of the 2π a residue would: L θ/π
+            f += limit * theta / math.pi + _residue_sum(num, den, inside, t, cut=True)
+            f += _hankel_integral(num, den, t, theta, poles)
         for c_k, e_k in powers:
             f += c_k * t ** (-e_k - 1) / special.gamma(-e_k)
     scale = max(1.0, float(np.max(np.abs(f)))) if f.size else 1.0

@@ -179,3 +179,26 @@ def test_oustaloup_route_agrees_with_the_direct_solver_on_the_thesis_setup():
     assert fopid_rejection(FOPID(*GAINS), method="oustaloup").rejection.peak == pytest.approx(
         cartpole.disturbance_rejection(PID(*GAINS)).peak, rel=1e-12
     )
+
+
+@pytest.mark.parametrize(
+    "controller, measured",
+    [
+        (FOPID(150.0, 260.0, 21.0, 0.75, 1.0), 1.9e-5),
+        (FOPID(1747.98, 28922.9, 14.359, 1.0, 1.05), 1.6e-5),
+        (FOPID(150.0, 260.0, 21.0, 1.2, 1.0), 1.9e-5),
+        (FOPID(1804.23, 1399.0, 14.3747, 1.0, 0.95), 4.2e-5),
+    ],
+)
+def test_exact_route_with_a_pole_against_the_branch_cut(controller, measured):
+    # A fast real pole just beyond the principal sheet made the integral along the cut a
+    # narrow peak: wrong peaks (0.925 rad for the first), minutes of work or NaN. The rays
+    # inside the sheet fix it: against the direct solver at 0.25 ms, max |Δθ| / max |θ| over
+    # 0.3 s is 1.9e-5, 1.6e-5, 1.9e-5 and 4.2e-5.
+    from pendulab.cartpole.fopid_loop import pulse_angle
+
+    t = np.linspace(0.0, 0.3, 301)
+    exact = pulse_angle(controller, t)
+    direct = simulate_fopid_pulse(controller, t_final=0.3, time_step=2.5e-4)
+    theta = np.interp(t, direct.time, _theta(direct))
+    assert np.max(np.abs(exact - theta)) < 3 * measured * np.max(np.abs(theta))
