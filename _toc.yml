@@ -17,11 +17,12 @@ parts:
     chapters:
       - file: book/06_cartpole_model
       - file: book/07_cartpole_pid
-  - caption: "Thesis: fractional calculus"
+  - caption: "Thesis: fractional calculus and control"
     numbered: true
     chapters:
       - file: book/08_fractional_calculus
       - file: book/09_fractional_systems
+      - file: book/10_fopid_vs_pid
   - caption: "Back matter"
     chapters:
       - file: book/appendix_benchmarks

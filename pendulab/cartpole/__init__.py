@@ -21,7 +21,16 @@
   hanging equilibrium, and the thesis' printed linear model (eq. 2.7.24);
 * :mod:`~pendulab.cartpole.fopid_loop`: the pulse run under a fractional PID,
   solved directly in the time domain (product integration, or the sampled
-  Grünwald–Letnikov controller), with its stability by Matignon's test.
+  Grünwald–Letnikov controller), exactly by inverse Laplace transforms, or
+  through Oustaloup filters, with its stability by Matignon's test;
+* :mod:`~pendulab.cartpole.fopid_pulse`: the exact pulse response on a grid
+  dense where it is fast, and chapter 10's figures of merit;
+* :mod:`~pendulab.cartpole.fopid_orders`: sweeps of (λ, μ), the thesis'
+  effect table checked against them, and the slow unstable pole of λ < 1;
+* :mod:`~pendulab.cartpole.fopid_tuning`: PID and FOPID tuned by one
+  optimizer under one cost and one set of constraints;
+* :mod:`~pendulab.cartpole.fopid_robustness`: iso-damping, loop-gain and
+  pole-mass variations, and measurement noise.
 """
 
 from .angle_loop import (
@@ -66,6 +75,10 @@ from .fopid_loop import (
     pulse_angle,
     simulate_fopid_pulse,
 )
+from .fopid_orders import order_sweep, slow_unstable_pole
+from .fopid_pulse import PulseMetrics, pulse_metrics
+from .fopid_robustness import gain_variation, iso_damping, mass_variation, noise_sensitivity
+from .fopid_tuning import TuningConstraints, tune
 from .lqr_baseline import (
     FALL_ANGLE,
     LQR_INPUT_WEIGHT,
@@ -171,6 +184,16 @@ __all__ = [
     "pulse_angle",
     "oustaloup_law",
     "simulate_fopid_pulse",
+    "order_sweep",
+    "slow_unstable_pole",
+    "PulseMetrics",
+    "pulse_metrics",
+    "gain_variation",
+    "iso_damping",
+    "mass_variation",
+    "noise_sensitivity",
+    "TuningConstraints",
+    "tune",
     "FeedbackLaw",
     "TransferFunctionController",
     "angle_feedback",
