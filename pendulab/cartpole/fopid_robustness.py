@@ -12,7 +12,10 @@
   inertia with it (the thesis' I = m (2ℓ)²/12 is a uniform rod's);
 * :func:`noise_sensitivity` runs the sampled Grünwald–Letnikov controller
   with white noise on the measured angle, and measures the force and angle
-  the noise alone causes.
+  the noise alone causes;
+* :func:`memory_tradeoff` runs the same controller with a short memory of
+  M samples (2M multiply–accumulates and M stored errors per update) and
+  measures how far the response moves from the full-memory one.
 """
 
 from __future__ import annotations
@@ -40,6 +43,8 @@ __all__ = [
     "mass_variation",
     "NoiseSensitivity",
     "noise_sensitivity",
+    "MemoryCost",
+    "memory_tradeoff",
 ]
 
 
@@ -343,3 +348,72 @@ def noise_sensitivity(
         peak_force=float(np.max(np.abs(noisy.outputs[4]))),
         sample_time=float(sample_time),
     )
+
+
+@dataclass(frozen=True)
+class MemoryCost:
+    """What a short memory costs the sampled controller, and what it saves.
+
+    Attributes
+    ----------
+    samples : int
+        Errors kept, M.
+    memory : float
+        M h (s).
+    operations : int
+        Multiply–accumulates per update, 2M (the integral's and the
+        derivative's weights).
+    deviation : float
+        max |θ − θ_full| / max |θ_full| over the run, against the controller
+        that keeps every sample (inf if the loop diverged).
+    diverged : bool
+        Whether the response left floating point before the end.
+    """
+
+    samples: int
+    memory: float
+    operations: int
+    deviation: float
+    diverged: bool
+
+
+def memory_tradeoff(
+    controller: FOPID,
+    samples,
+    params: CartPoleParameters = THESIS_PARAMETERS,
+    *,
+    t_final: float = 5.0,
+    sample_time: float = 1e-3,
+) -> list[MemoryCost]:
+    """The pulse response of the Grünwald–Letnikov controller for several memory lengths.
+
+    Parameters
+    ----------
+    controller : FOPID
+        The controller.
+    samples : sequence of int
+        Memory lengths M (samples), each ≥ 1.
+    params : CartPoleParameters
+        The cart-pole's parameters.
+    t_final : float, default 5
+        Simulated time (s).
+    sample_time : float, default 0.001
+        The controller's sample time h (s).
+
+    Returns
+    -------
+    list of MemoryCost
+        One per memory length, in the order given.
+    """
+    options = {"method": "discrete", "t_final": t_final, "time_step": sample_time}
+    full = np.asarray(simulate_fopid_pulse(controller, params, **options).outputs[2])
+    scale = float(np.max(np.abs(full)))
+    rows = []
+    for m in samples:
+        run = simulate_fopid_pulse(controller, params, memory=int(m), **options)
+        theta = np.asarray(run.outputs[2])
+        diverged = theta.size < full.size or not np.all(np.isfinite(theta))
+        with np.errstate(over="ignore", invalid="ignore"):
+            deviation = math.inf if diverged else float(np.max(np.abs(theta - full))) / scale
+        rows.append(MemoryCost(int(m), int(m) * sample_time, 2 * int(m), deviation, diverged))
+    return rows

@@ -79,3 +79,18 @@ def test_bad_input_is_refused():
         robustness.iso_damping(FOPID(*GAINS), span=1.0)
     with pytest.raises(ValueError, match="positive frequencies"):
         robustness.loop_response(FOPID(*GAINS), [0.0, 1.0])
+
+
+def test_memory_tradeoff_converges_to_the_full_memory_controller():
+    # The thesis' FOPID (λ = 0.35, μ = 1.1) at 1 ms: relative deviation of θ from the
+    # full-memory controller 0.251, 0.101, 0.041 for M = 50, 200, 1000 samples; with 10 samples
+    # the loop grows (1.5e9 at 5 s); a memory as long as the run changes nothing.
+    from pendulab.cartpole.fopid_robustness import memory_tradeoff
+
+    rows = memory_tradeoff(FOPID(150.0, 260.0, 21.0, 0.35, 1.1), [10, 50, 200, 1000, 5001])
+    deviations = [row.deviation for row in rows]
+    assert deviations[0] > 1e6
+    assert deviations[1] > deviations[2] > deviations[3] > 0.01
+    assert deviations[1] == pytest.approx(0.251, rel=0.01)
+    assert deviations[4] == 0.0
+    assert [row.operations for row in rows] == [20, 100, 400, 2000, 10002]
