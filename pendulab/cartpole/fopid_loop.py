@@ -65,6 +65,8 @@ __all__ = [
     "FopidRejection",
     "fopid_rejection",
     "pulse_angle",
+    "pulse_response",
+    "cancel_origin",
     "oustaloup_law",
     "OUSTALOUP_BAND",
     "OUSTALOUP_ORDER",
@@ -78,6 +80,7 @@ OUSTALOUP_ORDER = 5
 METHODS = ("direct", "discrete", "exact")
 
 _OUTPUTS = ["x", "x_dot", "theta", "theta_dot", "F", "d"]
+_ORDER_DECIMALS = 12  # as in FractionalTF: orders equal to 12 decimals are one order
 _THETA, _RATE = 2, 3
 
 
@@ -237,8 +240,19 @@ def _discrete(c, params, t, d, x0, memory, force_limit, noise, seed, nonlinear):
     return X, U
 
 
-def _strip_origin(system: FractionalTF) -> FractionalTF:
-    """Cancel the power of s that numerator and denominator share."""
+def cancel_origin(system: FractionalTF) -> FractionalTF:
+    """Cancel the power of s that numerator and denominator share.
+
+    Parameters
+    ----------
+    system : FractionalTF
+        Terms that may all carry a factor s^γ, γ > 0.
+
+    Returns
+    -------
+    FractionalTF
+        s^γ divided out of both sides.
+    """
     if not system.num:
         return system
     low = min(o for _, o in system.num + system.den)
@@ -275,14 +289,40 @@ def _loop_terms(c: FOPID, params):
     return responses, delta
 
 
-def _pulse_response(num, delta, t, pulse_width: float, pulse_force: float) -> np.ndarray:
-    """The pulse response, pulse_force (S(t) − S(t − w)), S exact: any grid, any width."""
+def pulse_response(
+    system: FractionalTF, t, pulse_force: float = PULSE_FORCE, pulse_width: float = PULSE_WIDTH
+) -> np.ndarray:
+    """The exact response of ``system`` to the pulse: pulse_force (S(t) − S(t − w)).
+
+    S, the exact step response, is evaluated at t and t − w: any grid, any
+    width. The orders are rounded again after the step's 1/s is added, so
+    that orders equal in exact arithmetic stay equal (two orders one rounding
+    apart make the small-r tail of the Hankel integral enormous).
+
+    Parameters
+    ----------
+    system : FractionalTF
+        From the disturbance force (N) to the output.
+    t : array_like
+        Increasing times ≥ 0 (s).
+    pulse_force : float, default 1000
+        Height of the pulse (N).
+    pulse_width : float, default 0.001
+        Its duration (s).
+
+    Returns
+    -------
+    numpy.ndarray
+        The output at ``t``.
+    """
     from ..fractional.laplace_inversion import inverse_laplace
 
-    system = _strip_origin(FractionalTF(num, delta))
+    system = cancel_origin(system)
+    t = np.asarray(t, float)
     late = t - pulse_width
     times = np.concatenate([t, late[late > 0]])
-    step = inverse_laplace(system.num, [(a, o + 1.0) for a, o in system.den], times)
+    den = [(c, round(o + 1.0, _ORDER_DECIMALS)) for c, o in system.den]
+    step = inverse_laplace(system.num, den, times)
     delayed = np.zeros_like(t)
     delayed[late > 0] = step[t.size :]
     return pulse_force * (step[: t.size] - delayed)
@@ -324,20 +364,19 @@ def pulse_angle(
     if t.ndim != 1 or t.size < 2 or t[0] != 0 or np.any(np.diff(t) <= 0):
         raise ValueError("pulse_angle: t must be an increasing 1-D grid starting at 0 s")
     responses, delta = _loop_terms(controller, params)
-    return _pulse_response(responses[_THETA], delta, t, pulse_width, pulse_force)
+    return pulse_response(FractionalTF(responses[_THETA], delta), t, pulse_force, pulse_width)
 
 
 def _exact_linear(c: FOPID, params, t, pulse_force, pulse_width):
-    """Every output of the linear loop from the pulse, by exact inverse Laplace transforms.
+    """Every output of the linear loop from the pulse, over the common denominator Δ.
 
-    With the plant's outputs N_i(s)/D(s) over one common denominator (its
-    state space), the loop's outputs from the disturbance are N_i s^λ / Δ and
-    the force −N_θ (kp s^λ + ki + kd s^{λ+μ}) / Δ, with
-    Δ = D s^λ + N_θ (kp s^λ + ki + kd s^{λ+μ}): no factor to cancel between
-    separately formed transfer functions.
+    Outputs N_i s^λ / Δ and the force −N_θ (kp s^λ + ki + kd s^{λ+μ}) / Δ, with
+    Δ = D s^λ + N_θ (kp s^λ + ki + kd s^{λ+μ}) (the plant's outputs N_i/D).
     """
     responses, delta = _loop_terms(c, params)
-    outputs = [_pulse_response(num, delta, t, pulse_width, pulse_force) for num in responses]
+    outputs = [
+        pulse_response(FractionalTF(num, delta), t, pulse_force, pulse_width) for num in responses
+    ]
     return np.column_stack(outputs[:4]), outputs[4]
 
 
@@ -464,11 +503,7 @@ def angle_loop_transfer_function(
         From the disturbance force (N) to θ (rad).
     """
     loop = FractionalTF.from_lti(pendulum_tf(params)).feedback(controller.transfer_function())
-    low = min(o for _, o in loop.num + loop.den)
-    if low > 0:
-        num = [(c, o - low) for c, o in loop.num]
-        loop = FractionalTF(num, [(c, o - low) for c, o in loop.den])
-    return loop
+    return cancel_origin(loop)
 
 
 @dataclass(frozen=True)

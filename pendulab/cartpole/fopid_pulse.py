@@ -36,15 +36,17 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..fractional.fopid import FOPID
-from ..fractional.laplace_inversion import inverse_laplace
 from ..fractional.oustaloup_realization import fractional_tf_ss
 from ..fractional.transfer_function import FractionalTF
 from ..metrics import integral_criteria, rise_time
 from .angle_loop import PULSE_FORCE, PULSE_WIDTH, SETTLING_BAND, T_FINAL
-from .fopid_loop import angle_loop_transfer_function, simulate_fopid_pulse
+from .fopid_loop import (
+    angle_loop_transfer_function,
+    cancel_origin,
+    pulse_response,
+    simulate_fopid_pulse,
+)
 from .model import THESIS_PARAMETERS, CartPoleParameters
-
-_ORDER_DECIMALS = 12  # as in FractionalTF: orders equal to 12 decimals are one order
 
 #: The Oustaloup filter of the thesis' §9 (Fig. 49): band (rad/s) ...
 OUSTALOUP_BAND = (1e-4, 1e4)
@@ -110,31 +112,6 @@ def pulse_grid(
     return np.concatenate([dense, sparse])
 
 
-def _orders(terms, shift: float) -> list[tuple[float, float]]:
-    """Orders shifted, then rounded as FractionalTF rounds them: equal orders stay equal."""
-    return [(c, round(o + shift, _ORDER_DECIMALS)) for c, o in terms]
-
-
-def _pulse_response(system: FractionalTF, t, height: float, width: float) -> np.ndarray:
-    """Height × (S(t) − S(t − w)), S the step response of ``system``: the pulse response.
-
-    The power of s shared by numerator and denominator is cancelled first, and
-    the orders are rounded after every shift, so that orders equal in exact
-    arithmetic stay equal in floating point (two orders one rounding apart
-    make the small-r tail of the Hankel integral, whose length grows like
-    the inverse of the smallest gap between orders, enormous).
-    """
-    num, den = list(system.num), list(system.den)
-    low = min(o for _, o in num + den)
-    num, den = _orders(num, -low), _orders(den, 1.0 - low)  # the step's 1/s
-    late = t - width
-    times = np.concatenate([t, late[late > 0]])
-    step = inverse_laplace(num, den, times)
-    delayed = np.zeros_like(t)
-    delayed[late > 0] = step[t.size :]
-    return height * (step[: t.size] - delayed)
-
-
 def _check_grid(t) -> np.ndarray:
     t = np.asarray(t, float)
     if t.ndim != 1 or t.size < 3 or t[0] != 0 or np.any(np.diff(t) <= 0):
@@ -158,12 +135,12 @@ def _check_controller(controller) -> None:
 
 def _angle(controller: FOPID, t, params, height: float, width: float) -> np.ndarray:
     loop = angle_loop_transfer_function(controller, params)
-    return _pulse_response(loop, t, height, width)
+    return pulse_response(loop, t, height, width)
 
 
 def _force(controller: FOPID, t, params, height: float, width: float) -> np.ndarray:
     loop = angle_loop_transfer_function(controller, params)
-    return _pulse_response(-(controller.transfer_function() * loop), t, height, width)
+    return pulse_response(-(controller.transfer_function() * loop), t, height, width)
 
 
 def angle_after_pulse(
@@ -309,9 +286,8 @@ def oustaloup_after_pulse(
 
 
 def _oustaloup(system: FractionalTF, t, band, height: float, width: float) -> np.ndarray:
-    num, den = list(system.num), list(system.den)
-    low = min(o for _, o in num + den)
-    realization = fractional_tf_ss(_orders(num, -low), _orders(den, -low), *band)
+    system = cancel_origin(system)
+    realization = fractional_tf_ss(list(system.num), list(system.den), *band)
     return _modal_pulse(realization, t, height, width)
 
 
