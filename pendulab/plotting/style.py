@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import sys
+
 import matplotlib as mpl
 import matplotlib.pyplot as plt
 
@@ -62,8 +64,27 @@ STYLE = {
 
 
 def use_style() -> None:
-    """Apply the book's matplotlib style (idempotent)."""
+    """Apply the book's matplotlib style, and draw notebook figures once (idempotent)."""
     mpl.rcParams.update(STYLE)
+    _draw_inline_figures_once()
+
+
+def _draw_inline_figures_once() -> None:
+    """Stop pyplot from rendering every notebook figure a second time after each cell.
+
+    Under IPython, pyplot registers a ``post_execute`` hook that redraws every stale figure,
+    which GUI windows need. The inline backend (Jupyter, the book's execution, nbval) has no
+    window: its own hook renders each figure into the cell's PNG and closes it. Agg's
+    ``draw_idle`` draws synchronously, so pyplot's redraw is a full render that nobody sees,
+    paid before the PNG's own. Outside IPython, or with another backend, nothing changes.
+    """
+    if "IPython" not in sys.modules:
+        return
+    from IPython import get_ipython
+
+    if get_ipython() is None or "inline" not in mpl.get_backend():
+        return
+    plt.uninstall_repl_displayhook()
 
 
 def figure(nrows: int = 1, ncols: int = 1, **kwargs):
@@ -86,4 +107,7 @@ def figure(nrows: int = 1, ncols: int = 1, **kwargs):
     """
     use_style()
     kwargs.setdefault("layout", "constrained")
-    return plt.subplots(nrows, ncols, **kwargs)
+    fig, axes = plt.subplots(nrows, ncols, **kwargs)
+    # pyplot (re)installs its redraw hook when it loads the backend, at the first figure.
+    _draw_inline_figures_once()
+    return fig, axes

@@ -1,0 +1,44 @@
+"""Notebook figures are rendered once per display, not once more by pyplot's REPL hook.
+
+The check runs a real kernel (as ``make book`` and nbval do) and counts
+:meth:`matplotlib.figure.Figure.draw` calls. Measured with matplotlib 3.11 and
+matplotlib-inline 0.2: a figure from ``plt.subplots`` is drawn three times after its cell
+(pyplot's redraw, the tight-bounding-box pass and the PNG), one from
+:func:`pendulab.plotting.figure` twice.
+"""
+
+from __future__ import annotations
+
+import nbformat
+import pytest
+from nbclient import NotebookClient
+
+COUNT_DRAWS = """\
+import matplotlib.figure
+draws = []
+_draw = matplotlib.figure.Figure.draw
+def _counting(self, renderer):
+    draws.append(self)
+    return _draw(self, renderer)
+matplotlib.figure.Figure.draw = _counting
+import matplotlib.pyplot as plt
+from pendulab import plotting
+"""
+
+
+def _draws_per_figure(make_figure: str) -> tuple[int, list[str]]:
+    """Draw calls of one figure made by ``make_figure`` in a fresh kernel, and its outputs."""
+    cells = [COUNT_DRAWS, f"fig, ax = {make_figure}\nax.plot([0, 1], [1, 0])", "print(len(draws))"]
+    notebook = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(c) for c in cells])
+    NotebookClient(notebook, timeout=120, kernel_name="python3").execute()
+    shown = [kind for output in notebook.cells[1].outputs for kind in output.get("data", {})]
+    return int(notebook.cells[2].outputs[0]["text"]), shown
+
+
+@pytest.mark.parametrize(
+    ("make_figure", "expected"), [("plt.subplots()", 3), ("plotting.figure()", 2)]
+)
+def test_book_figures_are_drawn_once_per_display(make_figure, expected):
+    draws, shown = _draws_per_figure(make_figure)
+    assert draws == expected
+    assert "image/png" in shown
