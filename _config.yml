@@ -42,6 +42,9 @@ latex:
     targetname: pendulab.tex
 
 sphinx:
+  # Exercises and their collapsible solutions: {exercise} and {solution} directives (issue 11).
+  extra_extensions:
+    - sphinx_exercise
   # Merge sphinx.config into Jupyter Book's defaults (html_theme_options keeps its other keys).
   recursive_update: true
   # book/_ext/pendulab_bibstyle.py: the author-year bibliography style "pendulab".
