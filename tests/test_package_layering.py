@@ -31,6 +31,7 @@ LAYERS = {
     "display": 0,
     "notation": 0,
     "published": 0,
+    "environment": 0,
     # generic methods
     "identification": 1,
     "simulation": 1,
@@ -39,7 +40,9 @@ LAYERS = {
     # one subpackage per physical system
     "servo_pendulum": 2,
     "cartpole": 2,
-    # the command line
+    # the book as coursework: handouts, the errata page; and the command line
+    "handouts": 3,
+    "errata": 3,
     "cli": 3,
     "__main__": 3,
 }
