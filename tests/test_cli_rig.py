@@ -21,9 +21,9 @@ import numpy as np
 import pytest
 
 import pendulab
-from pendulab import cli
 from pendulab.cli import build_parser, main
 from pendulab.data import load_recording
+from pendulab.servo_pendulum import identification
 from pendulab.servo_pendulum.identification import (
     identify_pendulum,
     identify_plant,
@@ -294,7 +294,7 @@ def test_internal_error_is_one_line_asking_for_a_bug_report(capsys, monkeypatch)
     def broken(recording):
         raise ZeroDivisionError("something\nwent wrong")
 
-    monkeypatch.setattr(cli, "identify_pendulum", broken)
+    monkeypatch.setattr(identification, "identify_pendulum", broken)
     code, out, err = run(capsys, ["identify", "pendulum", PENDULUM])
     assert code == 1 and out == ""
     line = one_error_line(err)
@@ -308,13 +308,13 @@ def test_the_cli_runs_the_library_under_the_callers_floating_point_settings(caps
     numerics could differ from the library's (an overflow the library survives aborted the
     command)."""
     seen = {}
-    real = cli.identify_pendulum
+    real = identification.identify_pendulum
 
     def spy(recording):
         seen.update(np.geterr())
         return real(recording)
 
-    monkeypatch.setattr(cli, "identify_pendulum", spy)
+    monkeypatch.setattr(identification, "identify_pendulum", spy)
     before = np.geterr()
     code, _, _ = run(capsys, ["identify", "pendulum", PENDULUM])
     assert code == 0

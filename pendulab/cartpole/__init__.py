@@ -33,102 +33,102 @@
   pole-mass variations, and measurement noise.
 """
 
-from .angle_loop import (
-    PULSE_FORCE,
-    PULSE_WIDTH,
-    DisturbanceRejection,
-    angle_loop_summary,
-    angle_pid,
-    disturbance_rejection,
-    run_parameters,
-    simulate_pulse,
-    summarize_pulse,
-)
-from .derivation import (
-    EquationsOfMotion,
-    equations_difference,
-    lagrange_equations,
-    linearized_state_space_symbolic,
-    newton_euler_equations,
-    numeric_state_space,
-    numeric_transfer_functions,
-    q_expression,
-    substitute_parameters,
-    transfer_functions_symbolic,
-)
-from .equilibria import EQUILIBRIA, equations_about, printed_linear_model
-from .feedback_law import (
-    FeedbackLaw,
-    TransferFunctionController,
-    angle_feedback,
-    as_feedback_law,
-    closed_loop_poles,
-    closed_loop_system,
-    controller_transfer_function,
-    state_feedback,
-)
-from .fopid_loop import (
-    FopidRejection,
-    angle_loop_transfer_function,
-    fopid_rejection,
-    oustaloup_law,
-    pulse_angle,
-    simulate_fopid_pulse,
-)
-from .fopid_orders import order_sweep, slow_unstable_pole
-from .fopid_pulse import PulseMetrics, pulse_metrics
-from .fopid_robustness import gain_variation, iso_damping, mass_variation, noise_sensitivity
-from .fopid_tuning import TuningConstraints, tune
-from .lqr_baseline import (
-    FALL_ANGLE,
-    LQR_INPUT_WEIGHT,
-    LQR_STATE_WEIGHTS,
-    compare_controllers,
-    largest_initial_angle,
-    lqr_law,
-    survives,
-)
-from .model import (
-    STATE_NAMES,
-    THESIS_PARAMETERS,
-    CartPoleParameters,
-    cart_tf,
-    cartpole_system,
-    linear_state_space,
-    pendulum_tf,
-)
-from .pendulum_physics import (
-    REGIMES,
-    LinearizationBreakdown,
-    PhasePortrait,
-    critical_damping,
-    damping_regime,
-    linear_pendulum,
-    linearization_breakdown,
-    linearization_error_angle,
-    maclaurin_relative_error,
-    maclaurin_remainder_bound,
-    maclaurin_sin,
-    oscillator_response,
-    pendulum_energy,
-    pendulum_period,
-    phase_portrait,
-    rod_natural_frequency,
-    simulate_cartpole,
-    simulate_pendulum,
-)
-from .pendulum_solutions import (
-    damped_frequency_symbolic,
-    pendulum_solution,
-    thesis_damped_frequency,
-    thesis_underdamped_solution,
-)
-from .windup import (
-    NoiseResponse,
-    WindupResponse,
-    held_pendulum_release,
-    measurement_noise_force,
-)
+from __future__ import annotations
+
+import importlib
+
+# Submodules load on first use (PEP 562), so that importing one of them, as the command
+# line does, does not import every other one and its dependencies (sympy, for one).
+#: Where each public name lives: ``name -> submodule``.
+_SOURCES = {
+    "PULSE_FORCE": "angle_loop",
+    "PULSE_WIDTH": "angle_loop",
+    "DisturbanceRejection": "angle_loop",
+    "angle_loop_summary": "angle_loop",
+    "angle_pid": "angle_loop",
+    "disturbance_rejection": "angle_loop",
+    "run_parameters": "angle_loop",
+    "simulate_pulse": "angle_loop",
+    "summarize_pulse": "angle_loop",
+    "EquationsOfMotion": "derivation",
+    "equations_difference": "derivation",
+    "lagrange_equations": "derivation",
+    "linearized_state_space_symbolic": "derivation",
+    "newton_euler_equations": "derivation",
+    "numeric_state_space": "derivation",
+    "numeric_transfer_functions": "derivation",
+    "q_expression": "derivation",
+    "substitute_parameters": "derivation",
+    "transfer_functions_symbolic": "derivation",
+    "EQUILIBRIA": "equilibria",
+    "equations_about": "equilibria",
+    "printed_linear_model": "equilibria",
+    "FeedbackLaw": "feedback_law",
+    "TransferFunctionController": "feedback_law",
+    "angle_feedback": "feedback_law",
+    "as_feedback_law": "feedback_law",
+    "closed_loop_poles": "feedback_law",
+    "closed_loop_system": "feedback_law",
+    "controller_transfer_function": "feedback_law",
+    "state_feedback": "feedback_law",
+    "FopidRejection": "fopid_loop",
+    "angle_loop_transfer_function": "fopid_loop",
+    "fopid_rejection": "fopid_loop",
+    "oustaloup_law": "fopid_loop",
+    "pulse_angle": "fopid_loop",
+    "simulate_fopid_pulse": "fopid_loop",
+    "order_sweep": "fopid_orders",
+    "slow_unstable_pole": "fopid_orders",
+    "PulseMetrics": "fopid_pulse",
+    "pulse_metrics": "fopid_pulse",
+    "gain_variation": "fopid_robustness",
+    "iso_damping": "fopid_robustness",
+    "mass_variation": "fopid_robustness",
+    "noise_sensitivity": "fopid_robustness",
+    "TuningConstraints": "fopid_tuning",
+    "tune": "fopid_tuning",
+    "FALL_ANGLE": "lqr_baseline",
+    "LQR_INPUT_WEIGHT": "lqr_baseline",
+    "LQR_STATE_WEIGHTS": "lqr_baseline",
+    "compare_controllers": "lqr_baseline",
+    "largest_initial_angle": "lqr_baseline",
+    "lqr_law": "lqr_baseline",
+    "survives": "lqr_baseline",
+    "STATE_NAMES": "model",
+    "THESIS_PARAMETERS": "model",
+    "CartPoleParameters": "model",
+    "cart_tf": "model",
+    "cartpole_system": "model",
+    "linear_state_space": "model",
+    "pendulum_tf": "model",
+    "REGIMES": "pendulum_physics",
+    "LinearizationBreakdown": "pendulum_physics",
+    "PhasePortrait": "pendulum_physics",
+    "critical_damping": "pendulum_physics",
+    "damping_regime": "pendulum_physics",
+    "linear_pendulum": "pendulum_physics",
+    "linearization_breakdown": "pendulum_physics",
+    "linearization_error_angle": "pendulum_physics",
+    "maclaurin_relative_error": "pendulum_physics",
+    "maclaurin_remainder_bound": "pendulum_physics",
+    "maclaurin_sin": "pendulum_physics",
+    "oscillator_response": "pendulum_physics",
+    "pendulum_energy": "pendulum_physics",
+    "pendulum_period": "pendulum_physics",
+    "phase_portrait": "pendulum_physics",
+    "rod_natural_frequency": "pendulum_physics",
+    "simulate_cartpole": "pendulum_physics",
+    "simulate_pendulum": "pendulum_physics",
+    "damped_frequency_symbolic": "pendulum_solutions",
+    "pendulum_solution": "pendulum_solutions",
+    "thesis_damped_frequency": "pendulum_solutions",
+    "thesis_underdamped_solution": "pendulum_solutions",
+    "NoiseResponse": "windup",
+    "WindupResponse": "windup",
+    "held_pendulum_release": "windup",
+    "measurement_noise_force": "windup",
+}
+_SUBMODULES = ()
 
 __all__ = [
     # model
@@ -221,3 +221,18 @@ __all__ = [
     "thesis_damped_frequency",
     "thesis_underdamped_solution",
 ]
+
+
+def __getattr__(name: str):
+    """Import the submodule that defines ``name`` on first access."""
+    if name in _SUBMODULES:
+        return importlib.import_module(f"{__name__}.{name}")
+    if name in _SOURCES:
+        value = getattr(importlib.import_module(f"{__name__}.{_SOURCES[name]}"), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(__all__))

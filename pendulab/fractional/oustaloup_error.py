@@ -24,12 +24,15 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
-import pandas as pd
 from numpy.typing import ArrayLike
 
 from .oustaloup import oustaloup, oustaloup_zpk
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 __all__ = [
     "frequency_error",
@@ -278,4 +281,6 @@ def error_table(
         for omega_low, omega_high in bands
         for order in orders
     ]
+    import pandas as pd  # only this table needs it; the fractional package loads without it
+
     return pd.DataFrame.from_records(rows)

@@ -9,25 +9,31 @@
 * :mod:`~pendulab.servo_pendulum.plant_gain`: the gain ``K`` of the full plant.
 """
 
-from . import derivation, experiments, identification, models, plant_gain, truth
-from .identification import (
-    PendulumIdentification,
-    PlantIdentification,
-    RigIdentification,
-    ServoIdentification,
-    identify_pendulum,
-    identify_plant,
-    identify_rig,
-    identify_servo,
-)
-from .models import (
-    COMMAND_LIMIT,
-    critically_damped_servo_tf,
-    full_plant_ss,
-    full_plant_tf,
-    pendulum_tf,
-    servo_tf,
-)
+from __future__ import annotations
+
+import importlib
+
+# Submodules load on first use (PEP 562), so that importing one of them, as the command
+# line does, does not import every other one and its dependencies (sympy, for one).
+#: Where each public name lives: ``name -> submodule``.
+_SOURCES = {
+    "PendulumIdentification": "identification",
+    "PlantIdentification": "identification",
+    "RigIdentification": "identification",
+    "ServoIdentification": "identification",
+    "identify_pendulum": "identification",
+    "identify_plant": "identification",
+    "identify_rig": "identification",
+    "identify_servo": "identification",
+    "COMMAND_LIMIT": "models",
+    "critically_damped_servo_tf": "models",
+    "full_plant_ss": "models",
+    "full_plant_tf": "models",
+    "pendulum_tf": "models",
+    "servo_tf": "models",
+}
+#: Submodules that are also public names of the package.
+_SUBMODULES = ("derivation", "experiments", "identification", "models", "plant_gain", "truth")
 
 __all__ = [
     "derivation",
@@ -51,3 +57,18 @@ __all__ = [
     "identify_plant",
     "identify_rig",
 ]
+
+
+def __getattr__(name: str):
+    """Import the submodule that defines ``name`` on first access."""
+    if name in _SUBMODULES:
+        return importlib.import_module(f"{__name__}.{name}")
+    if name in _SOURCES:
+        value = getattr(importlib.import_module(f"{__name__}.{_SOURCES[name]}"), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(__all__))
