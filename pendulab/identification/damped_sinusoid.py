@@ -183,31 +183,67 @@ def _pendulum_model(tau, sigma, wd, a, b, c, kappa=1.0):
 
 
 def _jacobian(tau, params, kappa: float | None = 1.0):
-    """Jacobian (n, 5) of :func:`_pendulum_model` and ``dx/dkappa`` (n,).
+    """Jacobian (n, 5) of :func:`_pendulum_model` and ``dx/dkappa`` (n,), in closed form.
 
-    Central differences for sigma, omega_d, a and b; the offset c enters
-    linearly (its column is 1). ``kappa=None`` skips ``dx/dkappa`` (returns
-    None in its place), which the fit's iterations do not need.
+    The chain rule through the model's intermediate quantities (one pass, where central
+    differences took eight model evaluations); ``tests/identification`` checks it against
+    central differences. The offset c enters linearly (its column is 1). ``kappa=None``
+    skips ``dx/dkappa`` (returns None in its place), which the fit's iterations do not need.
     """
-    params = np.asarray(params, float)
-    columns = []
-    for k in range(4):
-        h = 1e-6 * max(abs(params[k]), 1e-3)
-        step = np.zeros(5)
-        step[k] = h
-        columns.append(
-            (_pendulum_model(tau, *(params + step)) - _pendulum_model(tau, *(params - step)))
-            / (2.0 * h)
+    sigma, wd, a, b, _ = (float(v) for v in params)
+    k = 1.0 if kappa is None else float(kappa)
+    sigma = max(sigma, 1e-9)
+    r2 = a * a + b * b
+    u = np.exp(-sigma * tau)
+    growth = -np.expm1(-2.0 * sigma * tau)
+    d = 1.0 + _C2 * r2 * growth
+    integral_y = np.log1p(_C2 * r2 * growth) / (2.0 * _C2 * sigma)
+    g2 = growth * (2.0 - growth)
+    integral_y2 = r2 * r2 * g2 / (4.0 * sigma)
+    phase_time = tau - k * _C2 * integral_y + k**2 * _C4 * integral_y2
+    psi = wd * phase_time
+    scale = u / np.sqrt(d)
+    cos1, sin1 = np.cos(psi), np.sin(psi)
+    cos3 = cos1 * (4.0 * cos1 * cos1 - 3.0)
+    sin3 = sin1 * (3.0 - 4.0 * sin1 * sin1)
+    p = a**3 - 3.0 * a * b * b
+    q = 3.0 * a * a * b - b**3
+    first = a * cos1 + b * sin1  # the fundamental's bracket, and its derivative in psi
+    first_psi = b * cos1 - a * sin1
+    third = p * cos3 + q * sin3  # the third harmonic's
+    third_psi = 3.0 * (q * cos3 - p * sin3)
+    s3 = scale**3
+
+    def through(d_scale, d_psi, d_a=0.0, d_b=0.0, d_p=0.0, d_q=0.0):
+        fundamental = d_scale * first + scale * (d_a * cos1 + d_b * sin1 + first_psi * d_psi)
+        harmonic = 3.0 * scale**2 * d_scale * third + s3 * (
+            d_p * cos3 + d_q * sin3 + third_psi * d_psi
         )
+        return fundamental - _C3 * harmonic
+
+    # sigma: through u, d (growth), and both integrals.
+    d_growth = 2.0 * tau * (1.0 - growth)
+    d_d = _C2 * r2 * d_growth
+    d_iy = d_d / d / (2.0 * _C2 * sigma) - integral_y / sigma
+    d_iy2 = r2 * r2 * d_growth * (2.0 - 2.0 * growth) / (4.0 * sigma) - integral_y2 / sigma
+    d_psi = wd * (-k * _C2 * d_iy + k**2 * _C4 * d_iy2)
+    column_sigma = through(scale * (-tau - d_d / (2.0 * d)), d_psi)
+    columns = [column_sigma, through(0.0, phase_time)]
+    # a and b: through r2 (d and both integrals), the coefficients and p, q.
+    for dr2, da, db, dp, dq in (
+        (2.0 * a, 1.0, 0.0, 3.0 * (a * a - b * b), 6.0 * a * b),
+        (2.0 * b, 0.0, 1.0, -6.0 * a * b, 3.0 * (a * a - b * b)),
+    ):
+        d_d = _C2 * dr2 * growth
+        d_iy = d_d / d / (2.0 * _C2 * sigma)
+        d_iy2 = 2.0 * r2 * dr2 * g2 / (4.0 * sigma)
+        d_psi = wd * (-k * _C2 * d_iy + k**2 * _C4 * d_iy2)
+        columns.append(through(-scale * d_d / (2.0 * d), d_psi, da, db, dp, dq))
     columns.append(np.ones_like(tau))
+    jacobian = np.column_stack(columns)
     if kappa is None:
-        return np.column_stack(columns), None
-    h = 1e-4
-    d_kappa = (
-        _pendulum_model(tau, *params, kappa=kappa + h)
-        - _pendulum_model(tau, *params, kappa=kappa - h)
-    ) / (2.0 * h)
-    return np.column_stack(columns), d_kappa
+        return jacobian, None
+    return jacobian, through(0.0, wd * (-_C2 * integral_y + 2.0 * k * _C4 * integral_y2))
 
 
 def _initial_frequency(t: np.ndarray, x: np.ndarray) -> tuple[float, float]:

@@ -26,3 +26,39 @@ def test_damped_sinusoid_fit_on_known_curve():
     assert (fit.amplitude_cos, fit.amplitude_sin, fit.offset) == pytest.approx((a, b, c), abs=1e-9)
     np.testing.assert_allclose(fit.evaluate(t), x, atol=1e-9)
     np.testing.assert_allclose(fit.poles, [complex(-sigma, wd), complex(-sigma, -wd)], rtol=1e-6)
+
+
+@pytest.mark.parametrize(
+    "params",
+    [
+        [0.12, 9.8, 0.4, -0.2, 0.01],  # the shipped pendulum's neighbourhood
+        [0.02, 7.0, 1.5, 1.1, -0.3],  # a large swing: the amplitude terms matter
+        [1e-12, 5.0, 0.05, 0.0, 0.0],  # sigma below the model's floor of 1e-9
+    ],
+)
+def test_closed_form_jacobian_matches_central_differences(params):
+    """The fit's Jacobian against central differences of the model itself (an independent
+    route: no chain rule). Measured: at most 1.1e-8 of each column's largest entry, and 1.8e-7
+    for d/dkappa, which is the differences' own truncation error; the tolerance is 3e-7 (1e-6
+    for d/dkappa)."""
+    from pendulab.identification.damped_sinusoid import _jacobian, _pendulum_model
+
+    tau = np.linspace(0.0, 8.0, 2001)
+    p = np.asarray(params, float)
+    jacobian, d_kappa = _jacobian(tau, p)
+    for j in range(4):
+        if p[0] < 1e-9 and j == 0:
+            continue  # at the floor the model is flat in sigma to one side: no derivative
+        h = 1e-6 * max(abs(p[j]), 1e-3)
+        step = np.zeros(5)
+        step[j] = h
+        difference = (_pendulum_model(tau, *(p + step)) - _pendulum_model(tau, *(p - step))) / (
+            2 * h
+        )
+        scale = np.max(np.abs(difference))
+        assert np.max(np.abs(jacobian[:, j] - difference)) <= 3e-7 * scale
+    assert np.all(jacobian[:, 4] == 1.0)
+    difference = (
+        _pendulum_model(tau, *p, kappa=1 + 1e-4) - _pendulum_model(tau, *p, kappa=1 - 1e-4)
+    ) / 2e-4
+    assert np.max(np.abs(d_kappa - difference)) <= 1e-6 * np.max(np.abs(difference))
