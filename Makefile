@@ -39,7 +39,10 @@ lint: $(STAMP)
 	$(BIN)/ruff format --check pendulab tests benchmarks book
 
 # tests/html_checks.py checks the rendered pages (reprs, negative zeros, index columns, alt text,
-# raw $...$); any finding fails `make book` (HTML_CHECKS_STRICT=0 only prints them).
+# raw $...$); tests/offline_check.py loads every page in headless Chromium with no network (math
+# rendered, images loaded, nothing wider than the column at 1400 px, search works, internal links
+# resolve) and saves screenshots to _build/screenshots. Any finding fails `make book`
+# (HTML_CHECKS_STRICT=0 only prints them).
 HTML_CHECKS_STRICT ?= 1
 
 book: $(STAMP) $(MATHJAX)
@@ -49,6 +52,7 @@ book: $(STAMP) $(MATHJAX)
 	$(BIN)/jupyter-book build . --warningiserror --keep-going
 	test -f _build/html/index.html
 	$(BIN)/python tests/html_checks.py _build/html || test "$(HTML_CHECKS_STRICT)" != 1
+	$(BIN)/python tests/offline_check.py _build/html || test "$(HTML_CHECKS_STRICT)" != 1
 
 refresh: $(STAMP)
 	$(BIN)/jupyter execute --inplace $(NOTEBOOKS)

@@ -50,10 +50,15 @@ sphinx:
   # book/_ext/pendulab_bibstyle.py: the author-year bibliography style "pendulab".
   local_extensions:
     pendulab_bibstyle: book/_ext
+    # book/_ext/pendulab_offline.py: switches sphinx-thebe off (its unpkg.com script ref, issue 11).
+    pendulab_offline: book/_ext
   config:
     # Each page's download button gives its source: the chapter notebook, with its outputs.
     html_theme_options:
       use_download_button: true
+      # One search field (the sidebar's; the article header's icon on narrow screens):
+      # pydata-sphinx-theme 0.17 adds another to a header bar unless this is set (issue 11).
+      navbar_persistent: []
     nb_execution_raise_on_error: true
     nb_execution_show_tb: true
     nb_merge_streams: true
@@ -73,5 +78,7 @@ sphinx:
     html_static_path: ["_build/.assets", "book/_static"]
     html_css_files: ["pendulab.css"]
     mathjax_path: "mathjax/tex-svg.js"
+    # Offline search: a summary would fetch() each result page, which browsers refuse on file://.
+    html_show_search_summary: false
     html_show_copyright: false
     suppress_warnings: ["mystnb.unknown_mime_type"]
