@@ -190,9 +190,11 @@ def _jacobian(tau, params, kappa: float | None = 1.0):
     central differences. The offset c enters linearly (its column is 1). ``kappa=None``
     skips ``dx/dkappa`` (returns None in its place), which the fit's iterations do not need.
     """
-    sigma, wd, a, b, _ = (float(v) for v in params)
+    # numpy scalars, not floats: an absurd scale then overflows to inf (refused by the
+    # caller as not finite), not to OverflowError.
+    sigma, wd, a, b, _ = np.asarray(params, dtype=float)
     k = 1.0 if kappa is None else float(kappa)
-    sigma = max(sigma, 1e-9)
+    sigma = np.maximum(sigma, 1e-9)
     r2 = a * a + b * b
     u = np.exp(-sigma * tau)
     growth = -np.expm1(-2.0 * sigma * tau)
