@@ -193,10 +193,12 @@ def _check(args) -> int:
 
 
 def _synthesize(args) -> int:
+    from ..servo_pendulum.exercise_data import write_exercise_data
     from ..servo_pendulum.experiments import write_reference_data
 
     try:
         written = write_reference_data(args.folder)
+        written += write_exercise_data(Path(args.folder) / "exercises")
     except OSError as error:  # a file in the way (NotADirectoryError), no permission, disk full
         reason = error.strerror or str(error).removeprefix(f"{args.folder}: ")
         raise BadInputError(

@@ -12,6 +12,7 @@ import pendulab
 from pendulab.cli import main
 from pendulab.controllers import PID
 from pendulab.sensors import Imu
+from pendulab.servo_pendulum.exercise_data import EXERCISE_EXPERIMENTS
 from pendulab.servo_pendulum.experiments import (
     REFERENCE_EXPERIMENTS,
     REFERENCE_LOOP_EXPERIMENTS,
@@ -45,11 +46,16 @@ def test_regenerated_reference_data_is_byte_identical(tmp_path, capsys):
     assert sorted(p.name for p in first) == [p.name for p in shipped]
     for path in first:
         assert path.read_bytes() == (pendulab.DATA_DIR / path.name).read_bytes(), path.name
-    # A second run, through the command line, writes the same bytes again.
+    # A second run, through the command line, writes the same bytes again, and the exercise
+    # recordings (data/exercises) beside them.
     assert main(["synthesize", str(tmp_path / "second")]) == 0
-    assert capsys.readouterr().out.count("wrote") == len(shipped)
+    exercises = sorted((pendulab.DATA_DIR / "exercises").glob("*.csv"))
+    assert len(exercises) == len(EXERCISE_EXPERIMENTS)
+    assert capsys.readouterr().out.count("wrote") == len(shipped) + len(exercises)
     for path in first:
         assert (tmp_path / "second" / path.name).read_bytes() == path.read_bytes()
+    for path in exercises:
+        assert (tmp_path / "second" / "exercises" / path.name).read_bytes() == path.read_bytes()
 
 
 def test_same_seed_same_recording_different_seed_different_noise():
