@@ -99,6 +99,11 @@ def _radius_bounds(terms) -> tuple[float, float]:
         lo *= 2
     while not dominated(hi, top):
         hi *= 2
+    if lo - 1.0 < -690.0 or hi + 1.0 > 690.0:  # e^±690 is the edge of double precision
+        raise ValueError(
+            "inverse Laplace: a zero of the denominator lies beyond double precision "
+            f"(|s| ~ e^{lo if lo - 1.0 < -690.0 else hi:.0f} rad/s)"
+        )
     return math.exp(lo - 1.0), math.exp(hi + 1.0)
 
 
@@ -390,11 +395,14 @@ def _ray_angle(poles: np.ndarray) -> float:
     return best
 
 
-def _hankel_integral(num, den, t: np.ndarray, theta: float, poles: np.ndarray) -> np.ndarray:
+def _hankel_integral(
+    num, den, t: np.ndarray, theta: float, poles: np.ndarray, r_min: float | None = None
+) -> np.ndarray:
     """(1/π) ∫_0^∞ Im[F(r e^{iθ}) e^{t r e^{iθ}} e^{iθ}] dr at every t > 0, trapezoid in x = log r.
 
     The two rays arg s = ±θ (π/2 < θ < π) and the small circle at the origin
     replace the Bromwich line; the poles with |arg p| < θ are added apart.
+    With ``r_min`` (= 0.01 / max t) the rays start there, for :func:`_arc_integral`.
     """
     positive = t[t > 0]
     out = np.zeros(t.shape)
@@ -412,7 +420,18 @@ def _hankel_integral(num, den, t: np.ndarray, theta: float, poles: np.ndarray) -
     x_mid = math.log(1e-2 / float(np.max(positive)))  # below it, r t < 0.01 for every t
     x_hi = math.log(60.0 / (decay * float(np.min(positive))))  # above it, < e^{-60}
     n_tail = min(int(45.0 / (delta * dx)) + 1, int(690.0 / dx))  # r stays above 1e-300
-    x = x_mid + dx * np.arange(-n_tail, max(int((x_hi - x_mid) / dx), 0) + 2)
+    if r_min is None:
+        x = x_mid + dx * np.arange(-n_tail, max(int((x_hi - x_mid) / dx), 0) + 2)
+        step = np.full(x.shape, dx)
+    else:
+        # The rays start at the arc (x_mid): composite Gauss-Legendre panels in x, exact at
+        # a finite end, where the trapezoid's endpoint error would be O(dx^2).
+        width = min(0.5, 10 * dx)
+        panels = max(1, math.ceil((x_hi - x_mid) / width))
+        nodes, gauss = np.polynomial.legendre.leggauss(24)
+        starts = x_mid + width * np.arange(panels)
+        x = (starts[:, None] + 0.5 * width * (nodes + 1.0)).ravel()
+        step = np.tile(0.5 * width * gauss, panels)
     r = np.exp(x)
     # The ratio is unchanged when every order drops by the lowest one of D, and then neither
     # side underflows at tiny r.
@@ -421,7 +440,7 @@ def _hankel_integral(num, den, t: np.ndarray, theta: float, poles: np.ndarray) -
         [(c, o - low) for c, o in den], r, theta
     )
     ray = -1.0 if theta == math.pi else np.exp(1j * theta)
-    weights = ratio * ray * r * dx
+    weights = ratio * ray * r * step
     main = x >= x_mid
     if theta == math.pi:  # along the cut itself: real exponentials, the fast path
         values = np.exp(-np.outer(positive, r[main])) @ weights[main]
@@ -434,6 +453,28 @@ def _hankel_integral(num, den, t: np.ndarray, theta: float, poles: np.ndarray) -
         power = power * tail_z
     out[t > 0] = values.imag / math.pi
     return out
+
+
+def _arc_integral(num, den, t: np.ndarray, theta: float, radius: float) -> np.ndarray:
+    """(1/2πi) ∫ F(s) e^{st} ds over the arc |s| = radius, arg s from −θ to θ (Gauss–Legendre).
+
+    With the rays from ``radius`` outwards it closes the contour round every singularity
+    nearer the origin than ``radius``: a pole there needs no residue, and so no cancellation
+    between an enormous residue and an enormous integral (a pole at 1e-25 rad/s, as the
+    FOPID loop of λ = 0.9 has, has residues of 1e26). ``radius |t| <= 0.01`` keeps e^{st}
+    smooth on the arc.
+    """
+    nodes, weights = np.polynomial.legendre.leggauss(64)
+    phi = 0.5 * theta * (nodes + 1.0)  # [0, θ]; the lower half is the conjugate
+    z = radius * np.exp(1j * phi)
+    low = min(o for _, o in den)
+    values = (
+        _polar([(c, o - low) for c, o in num], radius, phi)
+        / _polar([(c, o - low) for c, o in den], radius, phi)
+        * z
+    )
+    kernel = np.exp(np.outer(t, z))
+    return (radius / math.pi) * 0.5 * theta * (kernel @ (weights * values / radius)).real
 
 
 def _split_powers(num, den):
@@ -500,19 +541,34 @@ def inverse_laplace(num, den, t) -> np.ndarray:
         poles = np.roots(_integer_polynomial(den)).astype(complex)
         f = _residue_sum(num, den, poles, t, cut=False)
     else:
-        powers, num, den = _split_powers(num, den)
-        e, c = _low_order_limit(num, den) if num else (0.0, 0.0)
-        poles = principal_poles(den)
-        limit = c if abs(e) <= 1e-12 else 0.0
-        f = np.zeros(t.shape, dtype=complex)
-        if num:
+        radius = 0.01 / float(np.max(t)) if np.max(t) > 0 else 0.0
+        low = min(o for _, o in den)  # s^low at the origin is the branch point, not a pole
+        poles = principal_poles([(c, o - low) for c, o in den])
+        if poles.size and np.any(np.abs(poles) < radius):
+            # A pole so near the origin that e^{pt} ~ 1 on the grid (the FOPID loops of
+            # λ < 1 have them at 1e-25 rad/s): its residue and the integral near the origin
+            # are both enormous and cancel. The arc |s| = radius encloses it with the origin
+            # instead, the rays start there, and F is never expanded about s = 0 (that
+            # expansion's coefficients grow like |p|^-k).
             theta = math.pi if _cut_is_clear(den, poles) else _ray_angle(poles)
-            inside = poles[np.abs(np.angle(poles)) < theta]
-            # the small circle at the origin spans 2θ of the 2π a residue would: L θ/π
-            f += limit * theta / math.pi + _residue_sum(num, den, inside, t, cut=True)
-            f += _hankel_integral(num, den, t, theta, poles)
-        for c_k, e_k in powers:
-            f += c_k * t ** (-e_k - 1) / special.gamma(-e_k)
+            far = poles[(np.abs(np.angle(poles)) < theta) & (np.abs(poles) >= radius)]
+            f = _residue_sum(num, den, far, t, cut=True).astype(complex)
+            f += _arc_integral(num, den, t, theta, radius)
+            f += _hankel_integral(num, den, t, theta, poles, r_min=radius)
+        else:
+            powers, num, den = _split_powers(num, den)
+            e, c = _low_order_limit(num, den) if num else (0.0, 0.0)
+            poles = principal_poles(den)
+            limit = c if abs(e) <= 1e-12 else 0.0
+            f = np.zeros(t.shape, dtype=complex)
+            if num:
+                theta = math.pi if _cut_is_clear(den, poles) else _ray_angle(poles)
+                inside = poles[np.abs(np.angle(poles)) < theta]
+                # the small circle at the origin spans 2θ of the 2π a residue would: L θ/π
+                f += limit * theta / math.pi + _residue_sum(num, den, inside, t, cut=True)
+                f += _hankel_integral(num, den, t, theta, poles)
+            for c_k, e_k in powers:
+                f += c_k * t ** (-e_k - 1) / special.gamma(-e_k)
     scale = max(1.0, float(np.max(np.abs(f)))) if f.size else 1.0
     if f.size and np.max(np.abs(f.imag)) > 1e-7 * scale:
         raise ValueError("inverse Laplace: complex result (coefficients not real?)")

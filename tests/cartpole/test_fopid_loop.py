@@ -202,3 +202,17 @@ def test_exact_route_with_a_pole_against_the_branch_cut(controller, measured):
     direct = simulate_fopid_pulse(controller, t_final=0.3, time_step=2.5e-4)
     theta = np.interp(t, direct.time, _theta(direct))
     assert np.max(np.abs(exact - theta)) < 3 * measured * np.max(np.abs(theta))
+
+
+def test_exact_route_follows_the_cart_when_the_slow_pole_is_at_1e_25():
+    """λ = 0.9 puts the loop's slow unstable pole at 5.8e-25 rad/s. The exact route's cart
+    excursion was 1e15 m before the inverse transform enclosed that pole in an arc; now it
+    agrees with the direct solver (measured: 3e-8 relative at 1 ms; tolerance 1e-6)."""
+    from pendulab.cartpole.fopid_loop import fopid_rejection
+    from pendulab.fractional import FOPID
+
+    controller = FOPID(150, 260, 21, 0.9, 1.1)
+    exact = fopid_rejection(controller, method="exact").to_dict()
+    direct = fopid_rejection(controller, method="direct").to_dict()
+    for key in ("cart_excursion", "cart_velocity"):
+        assert abs(exact[key] - direct[key]) <= 1e-6 * abs(direct[key]), key

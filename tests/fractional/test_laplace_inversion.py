@@ -130,3 +130,22 @@ def test_bad_input_raises_one_line(num, den, match):
 def test_negative_times_are_refused():
     with pytest.raises(ValueError, match="t >= 0"):
         inverse_laplace([(1, 0)], [(1, 0.5), (1, 0)], [-1.0, 0.0])
+
+
+@pytest.mark.parametrize("a", [1e-3, 1e-6, 1e-12, 1e-20])
+def test_a_pole_next_to_the_origin_is_enclosed_not_cancelled(a):
+    """1/(s (s^0.5 - a)) = t^0.5 E_{0.5,1.5}(a t^0.5): its pole a^2 sits at 1e-6 ... 1e-40 rad/s
+    with a residue of 2/a. Failed before the arc: the residue and the integral near the origin
+    cancelled, and the result was off by 6e-9 (a = 1e-6), 785 (1e-12) and 7.8e18 (1e-20).
+    Measured now: at most 2.2e-14."""
+    t = np.linspace(0.0, 5.0, 11)
+    exact = t**0.5 * mittag_leffler(a * t**0.5, 0.5, 1.5)
+    f = inverse_laplace([(1.0, 0.0)], [(1.0, 1.5), (-a, 1.0)], t)
+    assert np.max(np.abs(f - exact)) < 1e-13
+
+
+def test_a_zero_beyond_double_precision_is_refused_in_one_line():
+    # 1181.8 s^0.01 = 4.459 puts the zero at (4.459 / 1181.8)^100 ~ e^-558 ... beyond e^-690
+    # once squared: a clear error, not a math domain error.
+    with pytest.raises(ValueError, match="beyond double precision"):
+        inverse_laplace([(1.0, 0.0)], [(1.0, 1.0), (1181.8, 0.005), (-4.459, 0.0)], [1.0])
