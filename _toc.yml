@@ -25,6 +25,9 @@ parts:
       - file: book/10_fopid_vs_pid
   - caption: "Back matter"
     chapters:
+      - file: book/errata
+      - file: book/glossary
+      - file: book/appendix_reproducibility
       - file: book/appendix_benchmarks
       - file: book/data
       - file: book/references

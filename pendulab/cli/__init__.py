@@ -21,7 +21,13 @@ Commands
     Validate recordings (files, or folders of ``*.csv``), each as the kind
     its columns name.
 ``synthesize FOLDER``
-    Regenerate the reference recordings from the truth model.
+    Regenerate the reference recordings from the truth model (and the exercise
+    recordings into ``FOLDER/exercises``).
+``handouts --out DIR [--chapters N ...]``
+    The chapters as coursework: per chapter a student notebook (solutions
+    replaced by nbgrader's stubs, outputs cleared), a printable student handout
+    (PDF with xelatex, else one self-contained HTML file) and the complete
+    instructor notebook (:mod:`pendulab.handouts`).
 ``cartpole --kp KP --ki KI --kd KD [--lam L] [--mu M] [--method M] [--filter N] ...``
     (also ``[--gravity G] [--nonlinear] [--t-final T] [--time-step DT] [--json]``)
     The thesis' disturbance-rejection run: the cart-pole's angle loop under a
@@ -47,6 +53,7 @@ import sys
 import warnings
 
 from .. import __version__
+from ..handouts import command as handouts_command
 from . import cartpole, identify
 from .output import BUG_REPORT, BadInputError
 
@@ -78,6 +85,7 @@ def build_parser() -> argparse.ArgumentParser:
     json_help = "print one JSON object instead of text"
     identify.add_commands(commands, json_help)
     cartpole.add_command(commands, json_help)
+    handouts_command.add_parser(commands)
     return parser
 
 

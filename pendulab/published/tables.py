@@ -4,7 +4,10 @@ Every table has the same columns, a status word from
 :data:`~pendulab.published.values.STATUSES`, and each reason written once, as
 a numbered note under the table. In a notebook the table renders as a
 numbered, captioned MyST table (``:name:`` makes it a target for
-``{numref}``); our values are bold, because they are computed.
+``{numref}``); our values are bold, because they are computed. Each row of a
+comparison, consistency or claims table carries its published key in an
+invisible anchor (:func:`row_anchor`), which is how the errata page
+(:mod:`pendulab.errata`) reads the tables back from the chapters' outputs.
 """
 
 from __future__ import annotations
@@ -13,6 +16,7 @@ import math
 import re
 from dataclasses import dataclass, field
 
+import numpy as np
 import pandas as pd
 
 from ..notation import number as _number
@@ -28,9 +32,57 @@ __all__ = [
     "comparison_table",
     "consistency_table",
     "claims_table",
+    "KINDS",
+    "row_anchor",
 ]
 
 _SUPERSCRIPTS = str.maketrans("0123456789", "⁰¹²³⁴⁵⁶⁷⁸⁹")
+
+#: The kinds of published table whose rows carry a key: what :attr:`PublishedTable.kind` says.
+KINDS = ("comparison", "consistency", "claims")
+
+
+def row_anchor(kind: str, key: str, label: str | None, occurrence: int = 1) -> str:
+    """The invisible anchor a published table writes into a row's first cell.
+
+    An empty ``<span>`` (raw HTML: nothing shows, in the book or in Jupyter)
+    that names the table's kind and the row's key, so that the errata page can
+    read every published table back from the chapters' stored outputs, and,
+    for a labelled table, an ``id`` that the errata page links to.
+
+    Parameters
+    ----------
+    kind : str
+        One of :data:`KINDS`.
+    key : str
+        The published value's or claim's key, e.g. ``"servo.pole"``.
+    label : str or None
+        The table's MyST target name; no ``id`` without one.
+    occurrence : int, default 1
+        Which row of this key in the table this is, from 1: the second and later
+        rows of a key get ``-2``, ``-3``, ... so that every ``id`` of a page is unique.
+
+    Returns
+    -------
+    str
+        ``<span id="<label>-<key>" data-pub="<kind>" data-key="<key>"></span>``.
+
+    Raises
+    ------
+    ValueError
+        If the kind is unknown, the key is not a dotted identifier or the occurrence is below 1.
+    """
+    if kind not in KINDS:
+        raise ValueError(f"unknown kind of published table {kind!r}; expected one of {KINDS}")
+    if not re.fullmatch(r"[A-Za-z0-9_]+(\.[A-Za-z0-9_]+)*", key):
+        raise ValueError(f"published key {key!r} is not a dotted identifier")
+    if occurrence < 1:
+        raise ValueError(f"occurrence must be 1 or more, got {occurrence}")
+    anchor = ""
+    if label:
+        suffix = f"-{occurrence}" if occurrence > 1 else ""
+        anchor = f'id="{label}-{key}{suffix}" '
+    return f'<span {anchor}data-pub="{kind}" data-key="{key}"></span>'
 
 
 def _unit(unit: str) -> str:
@@ -244,6 +296,15 @@ class PublishedTable:
         The caption (MyST markup allowed).
     bold : tuple of str
         The columns holding our (computed) values, shown bold.
+    keys : tuple of str
+        The published key of each row, in the order the rows were made (the
+        frame's index labels 0, 1, ... point into it); empty for a table of
+        anything else. :meth:`to_markdown` writes each row's key into its
+        first cell as an invisible anchor (:func:`row_anchor`).
+    kind : str
+        What the keys are: ``"comparison"`` or ``"consistency"`` (keys of
+        published values) or ``"claims"`` (keys of published claims); empty
+        if there are no keys.
     """
 
     frame: pd.DataFrame
@@ -251,6 +312,14 @@ class PublishedTable:
     label: str | None = None
     caption: str = ""
     bold: tuple[str, ...] = ()
+    keys: tuple[str, ...] = ()
+    kind: str = ""
+
+    def __post_init__(self):
+        if self.keys and self.kind not in KINDS:
+            raise ValueError(
+                f"a table with keys needs a kind, one of {', '.join(KINDS)}; got {self.kind!r}"
+            )
 
     @property
     def columns(self):
@@ -268,9 +337,18 @@ class PublishedTable:
     def to_markdown(self) -> str:
         """The table as MyST Markdown: a captioned ``{table}`` and its notes.
 
+        A table with :attr:`keys` starts each row's first cell with the row's
+        invisible anchor (:func:`row_anchor`).
+
         Returns
         -------
         str
+
+        Raises
+        ------
+        ValueError
+            If the table has keys and a row's index label is not one of the
+            positions it was made with.
         """
         columns = list(self.frame.columns)
 
@@ -278,9 +356,13 @@ class PublishedTable:
             text = str(value).replace("|", "\\|")
             return f"**{text}**" if column in self.bold and text else text
 
+        anchors = self._anchors()
         lines = ["| " + " | ".join(columns) + " |", "|" + "---|" * len(columns)]
-        for _, row in self.frame.iterrows():
-            lines.append("| " + " | ".join(cell(c, row[c]) for c in columns) + " |")
+        for position, (_, row) in enumerate(self.frame.iterrows()):
+            cells = [cell(c, row[c]) for c in columns]
+            if anchors and cells:
+                cells[0] = anchors[position] + cells[0]
+            lines.append("| " + " | ".join(cells) + " |")
         body = "\n".join(lines)
         if self.label:
             body = (
@@ -295,6 +377,28 @@ class PublishedTable:
 
     def _repr_markdown_(self) -> str:
         return self.to_markdown()
+
+    def _anchors(self) -> list[str]:
+        """The invisible anchor of each shown row, found through the frame's index labels.
+
+        A chapter may delete or rewrite columns, or drop rows (the labels of the
+        rows kept still point into :attr:`keys`); a row whose label does not is an error.
+        """
+        if not self.keys:
+            return []
+        seen: dict[str, int] = {}
+        anchors = []
+        for label in self.frame.index:
+            if not isinstance(label, (int, np.integer)) or not 0 <= label < len(self.keys):
+                raise ValueError(
+                    f"table {self.label or '(unlabelled)'}: row {label!r} has no key; "
+                    f"its index labels must be the positions 0..{len(self.keys) - 1} "
+                    "the table was made with"
+                )
+            key = self.keys[label]
+            seen[key] = seen.get(key, 0) + 1
+            anchors.append(row_anchor(self.kind, key, self.label, seen[key]))
+        return anchors
 
 
 class _Notes:
@@ -375,7 +479,10 @@ def comparison_table(rows, *, label: str | None = None, caption: str = "") -> Pu
         }
         records.append(record)
     frame = pd.DataFrame.from_records(records)
-    return PublishedTable(frame, notes.notes, label, caption, bold=("ours",))
+    keys = tuple(row.key for row in rows)
+    return PublishedTable(
+        frame, notes.notes, label, caption, bold=("ours",), keys=keys, kind="comparison"
+    )
 
 
 def consistency_table(checks, *, label: str | None = None, caption: str = "") -> PublishedTable:
@@ -399,6 +506,7 @@ def consistency_table(checks, *, label: str | None = None, caption: str = "") ->
         :func:`comparison_table`, the formula and finding go through
         :func:`pretty`.
     """
+    checks = list(checks)
     notes = _Notes()
     records = []
     for check in checks:
@@ -414,7 +522,9 @@ def consistency_table(checks, *, label: str | None = None, caption: str = "") ->
                 "status": f"{status} {notes.mark(pretty(check.finding))}".strip(),
             }
         )
-    return PublishedTable(pd.DataFrame.from_records(records), notes.notes, label, caption)
+    keys = tuple(check.key for check in checks)
+    frame = pd.DataFrame.from_records(records)
+    return PublishedTable(frame, notes.notes, label, caption, keys=keys, kind="consistency")
 
 
 def claims_table(rows, *, label: str | None = None, caption: str = "") -> PublishedTable:
@@ -445,6 +555,7 @@ def claims_table(rows, *, label: str | None = None, caption: str = "") -> Publis
     ValueError
         If ``holds`` is not ``True``, ``False`` or ``None``.
     """
+    rows = list(rows)
     notes = _Notes()
     records = []
     for key, evidence, holds in rows:
@@ -462,4 +573,5 @@ def claims_table(rows, *, label: str | None = None, caption: str = "") -> Publis
             }
         )
     frame = pd.DataFrame.from_records(records, columns=["claim", "§", "status"])
-    return PublishedTable(frame, notes.notes, label, caption)
+    keys = tuple(key for key, _, _ in rows)
+    return PublishedTable(frame, notes.notes, label, caption, keys=keys, kind="claims")
