@@ -150,7 +150,9 @@ _CLAIMS = [
     _claim(
         "calculus.gl_riemann_sum",
         "§4.3, eq. 4.3.7",
-        "$D^{-\\alpha}f(x) = \\lim_{h\\to0} h^{\\alpha}\\sum_{l=0}^{n}"
+        # Long formulas are cut into pieces at a top-level sign ($A$ $- B$), where a table
+        # cell may wrap them (MathJax does not break inline math).
+        "$D^{-\\alpha}f(x) =$ $\\lim_{h\\to0} h^{\\alpha}\\sum_{l=0}^{n}"
         "\\frac{\\Gamma(\\alpha + l)}{l!\\,\\Gamma(\\alpha)} f(x - lh)\\,h$",
     ),
     _claim(
@@ -183,7 +185,7 @@ _CLAIMS = [
     _claim(
         "calculus.rl_laplace",
         "§4.3, eq. 4.3.10",
-        "$\\mathcal{L}\\{D^{\\alpha}f\\} = s^{-\\alpha}F(s) - \\sum_{k=0}^{[\\alpha]-1} "
+        "$\\mathcal{L}\\{D^{\\alpha}f\\} = s^{-\\alpha}F(s)$ $- \\sum_{k=0}^{[\\alpha]-1} "
         "s^k [D^{\\alpha-[\\alpha]-1}f]_{t=0}$",
     ),
     _claim(
@@ -217,7 +219,7 @@ _CLAIMS = [
     _claim(
         "calculus.caputo_laplace",
         "§4.3, eq. 4.3.14",
-        "$\\mathcal{L}\\{D_*^{\\alpha}f\\} = s^{\\alpha}F(s) - \\sum_{k=0}^{[\\alpha]-1} "
+        "$\\mathcal{L}\\{D_*^{\\alpha}f\\} = s^{\\alpha}F(s)$ $- \\sum_{k=0}^{[\\alpha]-1} "
         "s^{[\\alpha]-k-1}f^{(k)}(0)$",
     ),
     _claim(
@@ -277,14 +279,14 @@ _CLAIMS = [
     _claim(
         "action.trapezoid_signal",
         "§6.1.3",
-        "the trapezoid is $e(t) = tu_0(t) - t(t - T)u_0(t - T) - t(t - 2T)u_0(t - 2T) + "
+        "the trapezoid is $e(t) = tu_0(t) - t(t - T)u_0(t - T)$ $- t(t - 2T)u_0(t - 2T) + "
         "t(t - 3T)u_0(t - 3T)$, of transform $(1 - e^{-Ts} - e^{-2Ts} + e^{-3Ts})/s^2$",
     ),
     _claim(
         "action.trapezoid_action",
         "§6.1.3",
         "the derivative action on it is $K(t^{1-\\alpha}u_0(t) - t^{1-\\alpha}(t - T)^{1-\\alpha}"
-        "u_0(t - T) - (t - T)^{1-\\alpha}u_0(t - 2T) + (t - T)^{1-\\alpha}u_0(t - 3T))"
+        "u_0(t - T)$ $- (t - T)^{1-\\alpha}u_0(t - 2T)$ $+ (t - T)^{1-\\alpha}u_0(t - 3T))"
         "/\\Gamma(2 - \\alpha)$",
     ),
     _claim(
