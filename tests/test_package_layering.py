@@ -32,6 +32,7 @@ LAYERS = {
     "notation": 0,
     "published": 0,
     "environment": 0,
+    "_lazy": 0,
     # generic methods
     "identification": 1,
     "simulation": 1,

@@ -35,7 +35,7 @@
 
 from __future__ import annotations
 
-import importlib
+from .._lazy import attach
 
 # Submodules load on first use (PEP 562), so that importing one of them, as the command
 # line does, does not import every other one and its dependencies (sympy, for one).
@@ -223,16 +223,4 @@ __all__ = [
 ]
 
 
-def __getattr__(name: str):
-    """Import the submodule that defines ``name`` on first access."""
-    if name in _SUBMODULES:
-        return importlib.import_module(f"{__name__}.{name}")
-    if name in _SOURCES:
-        value = getattr(importlib.import_module(f"{__name__}.{_SOURCES[name]}"), name)
-        globals()[name] = value
-        return value
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-
-def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(__all__))
+__getattr__, __dir__ = attach(__name__, _SOURCES, _SUBMODULES, __all__)

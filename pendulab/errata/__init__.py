@@ -21,7 +21,7 @@ needs neither pandas nor :mod:`pendulab.published`, does not import them.
 
 from __future__ import annotations
 
-import importlib
+from .._lazy import attach
 
 #: Where each public name lives: ``name -> submodule``.
 _SOURCES = {
@@ -53,15 +53,4 @@ _SUBMODULES = ("book", "glossary", "page", "shown", "terms")
 __all__ = list(_SOURCES)
 
 
-def __getattr__(name: str):
-    if name in _SUBMODULES:
-        return importlib.import_module(f"{__name__}.{name}")
-    if name in _SOURCES:
-        value = getattr(importlib.import_module(f"{__name__}.{_SOURCES[name]}"), name)
-        globals()[name] = value
-        return value
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-
-def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(__all__))
+__getattr__, __dir__ = attach(__name__, _SOURCES, _SUBMODULES, __all__)

@@ -38,7 +38,7 @@ The public names load on first use (PEP 562): importing
 
 from __future__ import annotations
 
-import importlib
+from .._lazy import attach
 
 #: Where each public name lives: ``name -> submodule``.
 _SOURCES = {
@@ -82,15 +82,4 @@ _SUBMODULES = (
 __all__ = list(_SOURCES)
 
 
-def __getattr__(name: str):
-    if name in _SUBMODULES:
-        return importlib.import_module(f"{__name__}.{name}")
-    if name in _SOURCES:
-        value = getattr(importlib.import_module(f"{__name__}.{_SOURCES[name]}"), name)
-        globals()[name] = value
-        return value
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-
-def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(__all__))
+__getattr__, __dir__ = attach(__name__, _SOURCES, _SUBMODULES, __all__)
