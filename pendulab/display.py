@@ -12,13 +12,16 @@ from __future__ import annotations
 import math
 import re
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
-import control as ct
 import numpy as np
 import pandas as pd
 
 from .notation import complex_number, number, roots, scientific
 from .published.tables import PublishedTable
+
+if TYPE_CHECKING:
+    import control as ct
 
 __all__ = [
     "scientific",
@@ -109,6 +112,8 @@ def tf_latex(system: ct.TransferFunction, digits: int = 4, name: str = "") -> Ma
     Math
         Renders as display math in a notebook.
     """
+    import control as ct  # here, not at the top: pages that only read values skip it
+
     tf = ct.tf(system)
     if tf.ninputs != 1 or tf.noutputs != 1:
         raise ValueError("tf_latex needs a single-input single-output system")

@@ -7,10 +7,14 @@ the report's method reproduces them on our recordings *by construction*.
 
 from __future__ import annotations
 
-import control as ct
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from .values import LAB_REPORT, ConsistencyCheck, PublishedClaim, PublishedValue
+
+if TYPE_CHECKING:
+    pass
 
 __all__ = ["VALUES", "CLAIMS", "consistency_checks", "transfer_function", "state_space"]
 
@@ -590,6 +594,8 @@ def transfer_function():
     den = np.polymul(
         [1.0, -2 * pole, pole**2], [1.0, _value("pendulum.a1"), _value("pendulum.a0")]
     )
+    import control as ct  # here, not at the top: pages that only read values skip it
+
     return ct.tf(
         [_value("plant.numerator"), 0.0, 0.0], den, inputs="u", outputs="theta", name="G (report)"
     )
@@ -613,6 +619,8 @@ def state_space():
         [0.0, 0.0, v("ss.A43"), v("ss.A44")],
     ]
     B = [[0.0], [v("ss.B2")], [0.0], [v("ss.B4")]]
+    import control as ct  # here, not at the top: pages that only read values skip it
+
     return ct.ss(
         A,
         B,

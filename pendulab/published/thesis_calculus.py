@@ -16,14 +16,17 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from typing import TYPE_CHECKING
 
-import control as ct
 import numpy as np
 from numpy.typing import ArrayLike
 from scipy import special
 
 from .thesis_model import _claim, _thesis
 from .values import ConsistencyCheck, PublishedClaim, PublishedValue
+
+if TYPE_CHECKING:
+    import control as ct
 
 __all__ = [
     "VALUES",
@@ -534,6 +537,8 @@ def printed_oustaloup(
     ratio = omega_h / omega_b
     zeros = -omega_b * ratio ** ((k + order + 0.5 * (1 - gamma)) / (2 * order + 1))
     poles = -omega_b * ratio ** ((k + order + 0.5 * (1 + gamma)) / (2 * order + 1))
+    import control as ct  # here, not at the top: pages that only read values skip it
+
     return ct.zpk(zeros, poles, omega_h**gamma)
 
 

@@ -16,11 +16,14 @@ does not (:data:`GRAVITY` and the checks).
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
-import control as ct
 import numpy as np
 
 from .values import THESIS, ConsistencyCheck, PublishedClaim, PublishedValue
+
+if TYPE_CHECKING:
+    import control as ct
 
 __all__ = ["VALUES", "CLAIMS", "GRAVITY", "consistency_checks", "transfer_functions"]
 
@@ -669,6 +672,8 @@ def transfer_functions() -> tuple[ct.TransferFunction, ct.TransferFunction]:
         Force ``F`` (N) to cart position ``x`` (m).
     """
     den = [_value(f"cartpole.den{k}") for k in (3, 2, 1, 0)]
+    import control as ct  # here, not at the top: pages that only read values skip it
+
     p_pend = ct.tf(
         [_value("cartpole.pend_num1"), 0.0],
         den,

@@ -14,13 +14,16 @@ recomputes printed numbers from other printed numbers. Keys start with
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
-import control as ct
 import numpy as np
 
 from . import thesis_model
 from .thesis_model import _claim, _thesis
 from .values import ConsistencyCheck, PublishedClaim, PublishedValue
+
+if TYPE_CHECKING:
+    import control as ct
 
 __all__ = ["VALUES", "CLAIMS", "consistency_checks", "closed_loop_transfer_function"]
 
@@ -510,6 +513,8 @@ def closed_loop_transfer_function() -> ct.TransferFunction:
         pole-zero pair at the origin as printed.
     """
     v = _value
+    import control as ct  # here, not at the top: pages that only read values skip it
+
     return ct.tf(
         [v("pid.g1_num2"), 0.0, 0.0],
         [v("pid.g1_den4"), v("pid.g1_den3"), v("pid.g1_den2"), v("pid.g1_den1"), 0.0],
