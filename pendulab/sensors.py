@@ -1,4 +1,4 @@
-"""Sensor models: an IMU angle from a complementary filter, and a quantized potentiometer.
+"""Sensor models: an IMU angle from a complementary filter, a quantized potentiometer, an encoder.
 
 One model of each sensor serves both the synthesis of recordings and the
 closed-loop simulator, so that what the simulated controller sees is what the
@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.signal import lfilter
 
-__all__ = ["Imu", "ImuStream", "Potentiometer"]
+__all__ = ["Imu", "ImuStream", "Potentiometer", "Encoder"]
 
 
 def _noise(rng: np.random.Generator, std: float, size=None):
@@ -251,3 +251,56 @@ class Potentiometer:
         if self.resolution <= 0:
             return noisy
         return np.round(noisy / self.resolution) * self.resolution
+
+
+@dataclass(frozen=True)
+class Encoder:
+    """An incremental angle encoder: counts of whole steps from where it was powered up.
+
+    Its reading is ``floor((theta - zero_angle + noise) / resolution) * resolution``:
+    the angle it counts from is wherever the shaft was at power-up, so a
+    pendulum hanging at rest reads about ``-zero_angle - resolution / 2``
+    (its sensor offset), and the steps quantize every reading.
+
+    Attributes
+    ----------
+    resolution : float
+        One step (rad), e.g. ``deg2rad(0.09)`` for 4000 steps per turn; > 0.
+    zero_angle : float
+        True angle (rad, from the hanging rest) at which the count is zero.
+    noise : float
+        Standard deviation of white noise on the angle before counting (rad),
+        e.g. shaft play; 0 for an ideal encoder (then no random draw is made).
+    """
+
+    resolution: float
+    zero_angle: float = 0.0
+    noise: float = 0.0
+
+    def __post_init__(self):
+        if not self.resolution > 0:
+            raise ValueError(f"resolution must be > 0, got {self.resolution:g}")
+        if self.noise < 0:
+            raise ValueError(f"noise must be >= 0, got {self.noise:g}")
+
+    def measure(self, theta: np.ndarray, rng: np.random.Generator | None = None) -> np.ndarray:
+        """Read a record of angles.
+
+        Parameters
+        ----------
+        theta : array_like
+            True angle at each sample (rad).
+        rng : numpy.random.Generator, optional
+            Source of the noise; needed only if ``noise > 0``.
+
+        Returns
+        -------
+        numpy.ndarray
+            The reading (rad), a whole number of ``resolution`` steps.
+        """
+        theta = np.asarray(theta, dtype=float)
+        if self.noise > 0:
+            if rng is None:
+                raise ValueError("an encoder with noise needs a random generator")
+            theta = theta + _noise(rng, self.noise, len(theta))
+        return np.floor((theta - self.zero_angle) / self.resolution) * self.resolution

@@ -20,7 +20,7 @@ from scipy.integrate import solve_ivp
 from ..controllers import PID
 from ..data import write_csv
 from .models import COMMAND_LIMIT
-from .truth import REFERENCE_TRUTH, TruthModel, dynamics
+from .truth import REFERENCE_TRUTH, TruthModel, dynamics, free_swing
 
 __all__ = [
     "Experiment",
@@ -57,6 +57,9 @@ class Experiment:
         Release angle of a free response (rad).
     step_time : float
         When the command steps (s).
+    recording_start : float
+        Time from the release to the first sample of a free response (s): a
+        recording that starts mid-swing. 0 (the default) starts at the release.
     """
 
     name: str
@@ -66,6 +69,7 @@ class Experiment:
     delay: float = 0.0
     initial_angle: float = 0.0
     step_time: float = 1.0
+    recording_start: float = 0.0
 
 
 def _step_experiments(kind: str, duration: float, delays: dict[str, float]) -> list[Experiment]:
@@ -158,6 +162,8 @@ def simulate_experiment(
     n = int(round(experiment.duration / dt))
     t = np.arange(n) * dt
     warm_up = int(round(IMU_WARM_UP / dt))
+    if experiment.kind == "pendulum" and _is_free_swing(truth, experiment):
+        return _free_swing_recording(truth, experiment, t, warm_up, rng)
     if experiment.kind == "pendulum":
         states = _integrate(truth, experiment, t, [experiment.initial_angle, 0.0, 0.0, 0.0])
         # Held at the release angle while the IMU warms up.
@@ -173,6 +179,36 @@ def simulate_experiment(
     rate = np.concatenate([np.zeros(warm_up), states[1]])
     angle = truth.imu.measure(theta, rate, dt, rng)[warm_up:]
     return pd.DataFrame({"t": t, "u": u, "theta": angle})
+
+
+def _is_free_swing(truth: TruthModel, experiment: Experiment) -> bool:
+    """True if a free response needs :func:`free_swing`: dry friction, an encoder, a late start."""
+    return (
+        truth.pendulum.coulomb_friction > 0
+        or truth.encoder is not None
+        or experiment.recording_start != 0.0
+    )
+
+
+def _free_swing_recording(
+    truth: TruthModel, experiment: Experiment, t: np.ndarray, warm_up: int, rng
+) -> pd.DataFrame:
+    """A free response by :func:`free_swing`, read by the encoder or the IMU."""
+    if experiment.recording_start < 0:
+        raise ValueError(f"recording_start must be >= 0 s, got {experiment.recording_start:g}")
+    dt = truth.sample_time
+    start = experiment.recording_start
+    if truth.encoder is not None:
+        theta, _ = free_swing(truth.pendulum, experiment.initial_angle, start + t)
+        return pd.DataFrame({"t": t, "theta": truth.encoder.measure(theta, rng)})
+    # The IMU runs through the swing since the release, after warming up at the release angle.
+    before = int(np.floor(start / dt + 1e-9))
+    since_release = start + np.arange(-before, len(t)) * dt
+    theta, rate = free_swing(truth.pendulum, experiment.initial_angle, since_release)
+    theta = np.concatenate([np.full(warm_up, float(experiment.initial_angle)), theta])
+    rate = np.concatenate([np.zeros(warm_up), rate])
+    angle = truth.imu.measure(theta, rate, dt, rng)[warm_up + before :]
+    return pd.DataFrame({"t": t, "theta": angle})
 
 
 @dataclass(frozen=True)

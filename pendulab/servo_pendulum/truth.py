@@ -17,6 +17,13 @@ report describes and its linear model leaves out:
   and a noisy accelerometer angle, and the potentiometer is noisy and
   quantized by a 10-bit converter (:mod:`pendulab.sensors`).
 
+For free swings of other pendulums (not the recordings in ``data/``, whose
+defaults leave them unchanged) the truth also has **dry (Coulomb) friction**
+``mu sgn(theta_dot)`` with true stick-slip (:func:`free_swing`), an optional
+**encoder** instead of the IMU (:class:`pendulab.sensors.Encoder`), and, in
+:class:`~pendulab.servo_pendulum.experiments.Experiment`, a release before the
+recording starts and release angles up to the inverted position.
+
 The constants were calibrated once so that the report's own methods, applied
 to these recordings, give approximately the report's published numbers: a
 match of those methods with the report is therefore *by construction*. The
@@ -29,8 +36,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 
 import numpy as np
+from scipy.integrate import solve_ivp
 
-from ..sensors import Imu, Potentiometer
+from ..sensors import Encoder, Imu, Potentiometer
 
 __all__ = [
     "PendulumTruth",
@@ -41,7 +49,14 @@ __all__ = [
     "REFERENCE_TRUTH",
     "noiseless",
     "dynamics",
+    "COULOMB_SMOOTHING",
+    "free_swing",
 ]
+
+#: Velocity scale (rad/s) of the smooth sign ``tanh(theta_dot / scale)`` that
+#: :func:`dynamics` gives dry friction in forced experiments; a free swing
+#: (:func:`free_swing`) uses the exact sign with stick-slip instead.
+COULOMB_SMOOTHING = 1e-3
 
 
 @dataclass(frozen=True)
@@ -63,11 +78,18 @@ class PendulumTruth:
         Aerodynamic drag coefficient ``c`` (1/rad). Its equivalent damping
         ratio at swing amplitude ``A`` is ``4 c A / (3 pi)``, so large swings
         are damped more than small ones.
+    coulomb_friction : float
+        Dry friction ``mu`` (rad/s^2): a torque per unit inertia ``mu sgn(theta_dot)``
+        opposing the motion, which also holds the pendulum still wherever
+        ``omega_n^2 |sin(theta)| <= mu`` (stick-slip). A swing loses
+        ``4 mu / omega_n^2`` of amplitude per cycle (small amplitude). 0 (the
+        default, and the rig's) leaves every equation as without it.
     """
 
     natural_frequency: float = 7.905
     damping_ratio: float = 0.0105
     quadratic_drag: float = 0.13
+    coulomb_friction: float = 0.0
 
     def equivalent_damping_ratio(self, amplitude: float) -> float:
         """Damping ratio of the linear model with the same energy loss per cycle at ``amplitude``.
@@ -158,6 +180,9 @@ class TruthModel:
         Ts (s).
     seed : int
         Base seed; each experiment adds its own index.
+    encoder : pendulab.sensors.Encoder or None
+        If set, a free response's angle is read by this encoder instead of
+        the IMU (the reference rig has none).
     """
 
     pendulum: PendulumTruth = field(default_factory=PendulumTruth)
@@ -167,6 +192,7 @@ class TruthModel:
     plant_gain: float = -0.92
     sample_time: float = 0.01
     seed: int = 20240901
+    encoder: Encoder | None = None
 
 
 #: The truth model behind ``data/``.
@@ -235,6 +261,89 @@ def dynamics(truth: TruthModel, omega: float, dc_gain: float, command: float):
             - p.quadratic_drag * abs(rate) * rate
             + truth.plant_gain * arm_acceleration * np.cos(theta)
         )
+        if p.coulomb_friction > 0:
+            acceleration -= p.coulomb_friction * np.tanh(rate / COULOMB_SMOOTHING)
         return [rate, acceleration, phi_rate, arm_acceleration]
 
     return rhs
+
+
+def free_swing(pendulum: PendulumTruth, angle: float, times) -> tuple[np.ndarray, np.ndarray]:
+    """The exact free swing of the truth pendulum released at rest, with stick-slip dry friction.
+
+    Between reversals the friction's sign is constant, so each swing is a
+    smooth ODE, integrated by :func:`scipy.integrate.solve_ivp` (DOP853,
+    ``rtol = 1e-10``) up to the event ``theta_dot = 0``. At a reversal the
+    pendulum sticks for good if gravity cannot overcome the dry friction,
+    ``omega_n^2 |sin(theta)| <= mu``, and otherwise sets off the other way.
+    With ``mu = 0`` it is the smooth pendulum of :func:`dynamics` (servo at rest).
+
+    Parameters
+    ----------
+    pendulum : PendulumTruth
+        The pendulum.
+    angle : float
+        Release angle (rad), from the hanging rest; ``|angle| < pi``.
+    times : array_like
+        Non-decreasing times since the release (s), all ``>= 0``.
+
+    Returns
+    -------
+    theta : numpy.ndarray
+        Angle at ``times`` (rad).
+    rate : numpy.ndarray
+        Angular velocity at ``times`` (rad/s).
+
+    Raises
+    ------
+    ValueError
+        If ``|angle| >= pi`` or the times are negative or decreasing.
+    """
+    times = np.asarray(times, dtype=float)
+    if not abs(angle) < np.pi:
+        raise ValueError(f"release angle must be inside (-pi, pi) rad, got {angle:g}")
+    if len(times) and (times[0] < 0 or np.any(np.diff(times) < 0)):
+        raise ValueError("free-swing times must be non-negative and non-decreasing")
+    wn2 = pendulum.natural_frequency**2
+    b = 2.0 * pendulum.damping_ratio * pendulum.natural_frequency
+    c, mu = pendulum.quadratic_drag, pendulum.coulomb_friction
+    theta, rate = np.empty(len(times)), np.empty(len(times))
+    start, state, done = 0.0, np.array([float(angle), 0.0]), 0
+    end = float(times[-1]) if len(times) else 0.0
+    while done < len(times):
+        gravity = -wn2 * np.sin(state[0])
+        if state[1] == 0.0 and abs(gravity) <= mu:  # stuck for good
+            theta[done:], rate[done:] = state[0], 0.0
+            break
+        direction = np.sign(state[1]) if state[1] != 0.0 else np.sign(gravity)
+
+        def rhs(_t, x, direction=direction):
+            return [x[1], -wn2 * np.sin(x[0]) - b * x[1] - c * abs(x[1]) * x[1] - mu * direction]
+
+        def reversal(_t, x):
+            return x[1]
+
+        reversal.terminal = mu > 0
+        reversal.direction = -direction
+        inside = times[done:]
+        solution = solve_ivp(
+            rhs,
+            (start, max(end, start)),
+            state,
+            method="DOP853",
+            rtol=1e-10,
+            atol=1e-12,
+            dense_output=True,
+            events=reversal if mu > 0 else None,
+        )
+        stop = float(solution.t[-1])
+        count = int(np.searchsorted(inside, stop, side="right"))
+        if count:
+            theta[done : done + count], rate[done : done + count] = solution.sol(inside[:count])
+        done += count
+        if mu > 0 and solution.status == 1:
+            state = np.array([float(solution.y_events[0][0][0]), 0.0])
+            start = float(solution.t_events[0][0])
+        else:
+            break
+    return theta, rate
