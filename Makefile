@@ -1,7 +1,8 @@
 # pendulab: the two commands of the README, and a third that refreshes notebook outputs.
 #   make book      build the HTML book into _build/html (every notebook executed)
 #   make test      ruff (lint and format), unit tests, nbval on every notebook
-#   make refresh   re-execute the notebooks and store their outputs
+#   make refresh   re-execute the notebooks and store their outputs, then write the errata
+#                  and glossary pages from them
 
 PYTHON ?= $(shell command -v python3.11 || command -v python3)
 VENV   := .venv
@@ -56,6 +57,7 @@ book: $(STAMP) $(MATHJAX)
 
 refresh: $(STAMP)
 	$(BIN)/jupyter execute --inplace $(NOTEBOOKS)
+	$(BIN)/python -m pendulab.errata
 
 data: $(STAMP)
 	$(BIN)/python -m pendulab synthesize data

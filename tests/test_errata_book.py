@@ -1,7 +1,7 @@
 """Reading the book, and the errata page against the chapters it is made from.
 
 The first tests read a small notebook written here; the others read the real
-book as stored (the chapters and ``book/errata.ipynb``), and check that the
+book as stored (the chapters and ``book/errata.md``), and check that the
 errata page and the chapters agree: every published key has its row, every
 chapter row that shows our value shows the same value on the errata page,
 and every link of the page points to an anchor the chapter has. The stored
@@ -22,7 +22,7 @@ from pendulab.errata import book_root, page_link, toc_entries
 from pendulab.published import CLAIMS, VALUES
 
 ROOT = Path(__file__).resolve().parent.parent
-ERRATA = ROOT / "book" / "errata.ipynb"
+ERRATA = ROOT / "book" / "errata.md"
 
 
 # --------------------------------------------------------------------------- reading a notebook
@@ -103,12 +103,13 @@ def chapters():
 
 @pytest.fixture(scope="module")
 def errata_markdown():
-    cells = json.loads(ERRATA.read_text())["cells"]
-    return "\n".join(
-        "".join(output.get("data", {}).get("text/markdown", ""))
-        for cell in cells
-        if cell["cell_type"] == "code"
-        for output in cell.get("outputs", [])
+    return ERRATA.read_text(encoding="utf-8")
+
+
+def test_the_stored_errata_page_is_the_errata_of_the_stored_chapters(chapters, errata_markdown):
+    assert errata_markdown == errata.errata_markdown(chapters), (
+        "book/errata.md is stale: run python -m pendulab.errata (make refresh does, after the "
+        "chapters)"
     )
 
 

@@ -177,14 +177,10 @@ def test_every_term_is_used_and_linked_to_a_label_before_its_first_use(chapters)
 
 
 def test_the_stored_glossary_page_is_the_glossary_of_the_stored_chapters(chapters):
-    cells = json.loads((ROOT / "book" / "glossary.ipynb").read_text())["cells"]
-    stored = [
-        "".join(output["data"]["text/markdown"])
-        for cell in cells
-        if cell["cell_type"] == "code"
-        for output in cell.get("outputs", [])
-        if "text/markdown" in output.get("data", {})
-    ]
-    assert stored == [glossary.glossary_page(chapters).markdown], (
-        "book/glossary.ipynb is stale: execute it again (after the chapters)"
+    from pendulab.errata.pages import glossary_markdown
+
+    stored = (ROOT / "book" / "glossary.md").read_text(encoding="utf-8")
+    assert stored == glossary_markdown(chapters), (
+        "book/glossary.md is stale: run python -m pendulab.errata (make refresh does, after the "
+        "chapters)"
     )

@@ -13,7 +13,9 @@ chapters first use it.
 * :mod:`~pendulab.errata.shown`: the published tables read back from their markdown;
 * :mod:`~pendulab.errata.page`: the errata entries, their counts and tables;
 * :mod:`~pendulab.errata.glossary` and :mod:`~pendulab.errata.terms`: the documents'
-  Spanish terms, their English and its first use.
+  Spanish terms, their English and its first use;
+* :mod:`~pendulab.errata.pages`: the two pages as Markdown, ``book/errata.md`` and
+  ``book/glossary.md`` (``python -m pendulab.errata`` writes them).
 
 The public names load on first use (PEP 562), so that the glossary page, which
 needs neither pandas nor :mod:`pendulab.published`, does not import them.
@@ -46,9 +48,13 @@ _SOURCES = {
     "ShownRow": "shown",
     "ShownTable": "shown",
     "read_tables": "shown",
+    "PAGES": "pages",
+    "errata_markdown": "pages",
+    "glossary_markdown": "pages",
+    "write_pages": "pages",
     "split_status": "shown",
 }
-_SUBMODULES = ("book", "glossary", "page", "shown", "terms")
+_SUBMODULES = ("book", "glossary", "page", "pages", "shown", "terms")
 
 __all__ = list(_SOURCES)
 
