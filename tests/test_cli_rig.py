@@ -324,8 +324,13 @@ def test_the_cli_runs_the_library_under_the_callers_floating_point_settings(caps
 def test_the_cli_prints_the_librarys_numbers(capsys):
     code, out, err = run(capsys, ["identify", "pendulum", PENDULUM, "--json"])
     assert code == 0 and err == ""
-    expected = json.loads(json.dumps(identify_pendulum(load_recording(PENDULUM)).to_dict()))
+    from pendulab.servo_pendulum.free_response import identify_free_response
+
+    expected = json.loads(json.dumps(identify_free_response(load_recording(PENDULUM)).to_dict()))
     assert json.loads(out) == expected
+    # issue 2's keys are those of the linear identification, unchanged in the report's range
+    linear = identify_pendulum(load_recording(PENDULUM)).to_dict()
+    assert {k: v for k, v in expected.items() if k in linear} == json.loads(json.dumps(linear))
 
 
 def test_a_result_that_is_not_finite_is_refused(capsys, tmp_path):

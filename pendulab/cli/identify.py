@@ -7,6 +7,7 @@ not pay for it.
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 import warnings
 from pathlib import Path
@@ -37,17 +38,33 @@ def _print_plant(result, indent: str = "") -> None:
 
 def _pendulum(args) -> int:
     from ..data import load_recording
-    from ..servo_pendulum import identification
+    from ..servo_pendulum import free_response
 
     _quiet_fits()
-    result = identification.identify_pendulum(load_recording(args.file, "pendulum"))
-    summary = _require_finite(result, [args.file])
+    recording = load_recording(args.file, "pendulum")
+    chosen = free_response.identify_free_response(recording, args.model)
+    summary = _require_finite(chosen, [args.file])
     if args.json:
         _print_json(summary)
         return 0
+    for warning in chosen.warnings:
+        print(f"warning: {warning}")
+    result = chosen.linear
     c1, c2 = result.ar_coefficients
     fit = result.fit
     print(f"pendulum free response: {result.source} (Ts = {result.sample_time:g} s)")
+    print(
+        f"  estimator          {summary['estimator']} (--model {args.model}: {chosen.model}); "
+        f"amplitude {math.degrees(chosen.amplitude):.1f} deg"
+    )
+    if chosen.swing is not None:
+        s = chosen.swing
+        print(
+            f"  nonlinear fit      omega_n = {s.natural_frequency:.4f} +/- "
+            f"{s.natural_frequency_std:.4f} rad/s, zeta = {s.damping_ratio:.5f} +/- "
+            f"{s.damping_ratio_std:.5f}, drag c = {s.quadratic_drag:.4g} 1/rad, "
+            f"dry mu = {s.coulomb_friction:.4g} rad/s^2 ({s.friction_law})"
+        )
     print(
         f"  natural frequency  {fit.natural_frequency:.4f} +/- "
         f"{fit.natural_frequency_std:.4f} rad/s   (damped-sinusoid fit)"
@@ -265,6 +282,15 @@ def add_commands(commands, json_help: str) -> None:
         "the damped-sinusoid fit and the report's AR(2) least squares.",
     )
     pendulum.add_argument("file", metavar="FILE", help="free response CSV (columns t, theta)")
+    pendulum.add_argument(
+        "--model",
+        choices=("auto", "linear", "nonlinear"),
+        default="auto",
+        help="the estimator of omega_n and zeta: 'linear' (the damped-sinusoid fit, valid "
+        "within the report's +/-30 deg from the release), 'nonlinear' (sin theta with "
+        "viscous, quadratic and dry friction, the initial state fitted), or 'auto' (default: "
+        "nonlinear beyond 30 deg, from mid-swing, or with dry friction; linear otherwise)",
+    )
     pendulum.add_argument("--json", action="store_true", help=json_help)
     pendulum.set_defaults(handler=_pendulum)
 

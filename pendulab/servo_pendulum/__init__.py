@@ -33,11 +33,20 @@ _SOURCES = {
     "servo_tf": "models",
 }
 #: Submodules that are also public names of the package.
-_SUBMODULES = ("derivation", "experiments", "identification", "models", "plant_gain", "truth")
+_SUBMODULES = (
+    "derivation",
+    "experiments",
+    "free_response",
+    "identification",
+    "models",
+    "plant_gain",
+    "truth",
+)
 
 __all__ = [
     "derivation",
     "experiments",
+    "free_response",
     "identification",
     "models",
     "plant_gain",
