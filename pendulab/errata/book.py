@@ -123,11 +123,7 @@ class Chapter:
         list of (int, str)
             ``(cell index, source)`` in notebook order.
         """
-        return [
-            (index, _source(cell))
-            for index, cell in enumerate(self.cells)
-            if cell.get("cell_type") == "markdown"
-        ]
+        return self._sources("markdown")
 
     def code(self) -> list[tuple[int, str]]:
         """The code cells' sources.
@@ -137,10 +133,13 @@ class Chapter:
         list of (int, str)
             ``(cell index, source)`` in notebook order.
         """
+        return self._sources("code")
+
+    def _sources(self, kind: str) -> list[tuple[int, str]]:
         return [
             (index, _source(cell))
             for index, cell in enumerate(self.cells)
-            if cell.get("cell_type") == "code"
+            if cell.get("cell_type") == kind
         ]
 
     def markdown_outputs(self) -> list[tuple[int, str]]:

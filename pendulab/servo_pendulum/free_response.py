@@ -179,6 +179,6 @@ def identify_free_response(
     if swing is None:
         model = "linear"
     elif model == "auto":
-        dry = swing is not None and "coulomb" in swing.friction_terms
+        dry = "coulomb" in swing.friction_terms
         model = "nonlinear" if amplitude > LINEAR_RANGE or mid_swing or dry else "linear"
     return FreeResponseIdentification(linear, swing, model, amplitude, warnings)
