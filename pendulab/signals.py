@@ -14,6 +14,7 @@ from scipy.signal import find_peaks
 
 __all__ = [
     "crossing_indices",
+    "oscillation_centre",
     "count_oscillations",
     "extrema",
     "rest_value",
@@ -25,10 +26,14 @@ __all__ = [
 ]
 
 
-def crossing_indices(signal: np.ndarray, hysteresis: float = 0.1) -> np.ndarray:
-    """Indices where a signal changes sign about its final value, ignoring noise.
+def crossing_indices(
+    signal: np.ndarray, hysteresis: float = 0.1, rest: float | None = None
+) -> np.ndarray:
+    """Indices where a signal changes sign about its rest value, ignoring noise.
 
-    The final value is the median of the last tenth. A sample counts only if
+    The rest value is ``rest`` if given, else the final value: the median of
+    the last tenth (right for a step response or a swing that has died out;
+    :func:`oscillation_centre` for one cut mid-swing). A sample counts only if
     it lies outside a band of ``hysteresis`` times the largest excursion, so
     sensor noise near the rest value does not count as crossings.
 
@@ -38,6 +43,8 @@ def crossing_indices(signal: np.ndarray, hysteresis: float = 0.1) -> np.ndarray:
         The samples (any unit).
     hysteresis : float
         Half-width of the dead band, relative to the largest excursion.
+    rest : float, optional
+        The value crossed (the signal's unit).
 
     Returns
     -------
@@ -45,8 +52,9 @@ def crossing_indices(signal: np.ndarray, hysteresis: float = 0.1) -> np.ndarray:
         Index of the first sample past each crossing.
     """
     x = np.asarray(signal, dtype=float)
-    tail = x[-max(1, len(x) // 10) :]
-    x = x - float(np.median(tail))
+    if rest is None:
+        rest = float(np.median(x[-max(1, len(x) // 10) :]))
+    x = x - rest
     band = hysteresis * float(np.max(np.abs(x)))
     if band == 0.0:
         return np.zeros(0, dtype=int)
@@ -54,6 +62,36 @@ def crossing_indices(signal: np.ndarray, hysteresis: float = 0.1) -> np.ndarray:
     signs = np.sign(x[outside])
     changes = np.flatnonzero(signs[1:] != signs[:-1]) + 1
     return outside[changes]
+
+
+def oscillation_centre(signal: np.ndarray, hysteresis: float = 0.1) -> float:
+    """The value an oscillation swings about, whether or not it has died out by the end.
+
+    The median of the samples from the first crossing of the overall median
+    on: whole swings about the centre, and the rest at the end if the swing
+    has stopped. Unlike the final value (the last tenth's median), it holds
+    for a record cut mid-swing, and, unlike the overall median, for one that
+    starts with the pendulum held at its release angle.
+
+    Parameters
+    ----------
+    signal : array_like
+        The samples (any unit).
+    hysteresis : float
+        Dead band of the crossing, as for :func:`crossing_indices`.
+
+    Returns
+    -------
+    float
+        The centre (the signal's unit); the final value (the last tenth's median) if the
+        overall median is not crossed both ways.
+    """
+    x = np.asarray(signal, dtype=float)
+    median = float(np.median(x))
+    crossings = crossing_indices(x, hysteresis, rest=median)
+    if len(crossings) < 2:  # no swing back and forth: where it ends
+        return float(np.median(x[-max(1, len(x) // 10) :]))
+    return float(np.median(x[crossings[0] :]))
 
 
 def count_oscillations(signal: np.ndarray) -> int:
@@ -114,7 +152,7 @@ def rest_value(t: np.ndarray, theta: np.ndarray) -> float:
     The extrema of ``c + e^{-sigma t}(A cos wd t + B sin wd t)`` form a
     geometric sequence about ``c``, so three consecutive ones ``P0, P1, P2``
     give it exactly: ``c = (P0 P2 - P1^2) / (P0 + P2 - 2 P1)``. The median
-    over the record is returned. A first guess, the median of the last tenth,
+    over the record is returned. A first guess (:func:`oscillation_centre`)
     only serves to find the extrema.
 
     Parameters
@@ -131,7 +169,7 @@ def rest_value(t: np.ndarray, theta: np.ndarray) -> float:
     """
     t = np.asarray(t, dtype=float)
     x = np.asarray(theta, dtype=float)
-    guess = float(np.median(x[-max(1, len(x) // 10) :]))
+    guess = oscillation_centre(x)
     _, values = extrema(t, x - guess)
     if len(values) < 3:
         return guess

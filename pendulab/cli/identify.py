@@ -53,6 +53,8 @@ def _pendulum(args) -> int:
     c1, c2 = result.ar_coefficients
     fit = result.fit
     print(f"pendulum free response: {result.source} (Ts = {result.sample_time:g} s)")
+    if chosen.held:
+        print(f"  held before release {chosen.held:.2f} s at the start, left out of the fits")
     print(
         f"  estimator          {summary['estimator']} (--model {args.model}: {chosen.model}); "
         f"amplitude {math.degrees(chosen.amplitude):.1f} deg"

@@ -7,7 +7,7 @@ from typing import Protocol
 
 import numpy as np
 
-from ..signals import crossing_indices
+from ..signals import crossing_indices, oscillation_centre
 from .errors import (
     NoOscillationError,
     NoResponseError,
@@ -161,7 +161,8 @@ def require_oscillation(
 ) -> None:
     """Raise :class:`NoOscillationError` unless ``column`` oscillates.
 
-    It must cross its rest value at least ``minimum_crossings`` times, at
+    It must cross its rest value (:func:`~pendulab.signals.oscillation_centre`, so a record
+    cut mid-swing counts) at least ``minimum_crossings`` times, at
     regular intervals: the coefficient of variation of the first ten
     intervals between crossings must not exceed ``maximum_irregularity``.
     Sensor noise on a pendulum at rest crosses often but irregularly; a free
@@ -183,7 +184,8 @@ def require_oscillation(
     NoOscillationError
         If the column does not oscillate.
     """
-    crossings = crossing_indices(recording[column])
+    x = recording[column]
+    crossings = crossing_indices(x, rest=oscillation_centre(x))
     where = f"{recording.source}: column '{column}'"
     if len(crossings) < minimum_crossings:
         raise NoOscillationError(

@@ -24,10 +24,15 @@ from dataclasses import asdict, dataclass
 import numpy as np
 from scipy.optimize import curve_fit
 
+from ..signals import oscillation_centre
+
 __all__ = ["DampedSinusoidFit", "fit_damped_sinusoid"]
 
 #: Name of the model fitted by :func:`fit_damped_sinusoid` (``DampedSinusoidFit.model``).
 MODEL = "pendulum-lindstedt"
+
+#: Name of the linear model, fitted with ``amplitude_law=False``: a constant frequency.
+LINEAR_MODEL = "linear"
 
 # Coefficients of omega(a) / omega_0 = 1 - a^2/16 + a^4/1024 and of the third
 # harmonic -a^3/192 cos(3 phi) of the pendulum theta'' = -omega_0^2 sin(theta),
@@ -80,7 +85,9 @@ class DampedSinusoidFit:
     t0 : float
         Time origin of the fit (s): the first sample.
     model : str
-        Which model was fitted (``"pendulum-lindstedt"``).
+        Which model was fitted: ``"pendulum-lindstedt"``, or ``"linear"`` (the
+        linearized pendulum's ``exp(-sigma tau)(A cos omega_d tau + B sin omega_d tau) + c``,
+        whose frequency does not depend on the amplitude).
     decay_rate_std, damped_frequency_std : float
         One standard deviation of ``sigma`` (1/s) and ``omega_d`` (rad/s).
     white_natural_frequency_std : float
@@ -133,7 +140,8 @@ class DampedSinusoidFit:
         numpy.ndarray
             The fitted angle at ``t`` (rad).
         """
-        return _pendulum_model(
+        model = _linear_model if self.model == LINEAR_MODEL else _pendulum_model
+        return model(
             np.asarray(t, float) - self.t0,
             self.decay_rate,
             self.damped_frequency,
@@ -180,6 +188,29 @@ def _pendulum_model(tau, sigma, wd, a, b, c, kappa=1.0):
     sin3 = sin1 * (3.0 - 4.0 * sin1 * sin1)
     harmonic = -_C3 * scale**3 * (p * cos3 + q * sin3)
     return scale * (a * cos1 + b * sin1) + harmonic + c
+
+
+def _linear_model(tau, sigma, wd, a, b, c):
+    """The linearized pendulum's free response: a damped sinusoid of constant frequency."""
+    u = np.exp(-sigma * tau)
+    return u * (a * np.cos(wd * tau) + b * np.sin(wd * tau)) + c
+
+
+def _linear_jacobian(tau, params):
+    """Jacobian (n, 5) of :func:`_linear_model`, in closed form."""
+    sigma, wd, a, b, _ = np.asarray(params, dtype=float)
+    u = np.exp(-sigma * tau)
+    cos1, sin1 = np.cos(wd * tau), np.sin(wd * tau)
+    first = u * (a * cos1 + b * sin1)
+    return np.column_stack(
+        [
+            -tau * first,
+            u * tau * (b * cos1 - a * sin1),
+            u * cos1,
+            u * sin1,
+            np.ones_like(tau),
+        ]
+    )
 
 
 def _jacobian(tau, params, kappa: float | None = 1.0):
@@ -251,11 +282,14 @@ def _jacobian(tau, params, kappa: float | None = 1.0):
 def _initial_frequency(t: np.ndarray, x: np.ndarray) -> tuple[float, float]:
     """Rough (sigma, omega_d) from the spectrum peak and the decay of the peaks."""
     dt = t[1] - t[0]
-    x = x - np.median(x[-max(1, len(x) // 10) :])
+    # About the swing's centre, not the last tenth's median: a record cut mid-swing would
+    # leave a step whose leakage near 0 Hz outweighs the swing's own peak.
+    x = x - oscillation_centre(x)
     n = 1 << int(np.ceil(np.log2(len(x) * 8)))
     spectrum = np.abs(np.fft.rfft(x * np.hanning(len(x)), n))
-    spectrum[0] = 0.0
     frequency = np.fft.rfftfreq(n, dt)
+    # A free response holds at least two half periods (require_oscillation): slower is leakage.
+    spectrum[frequency < 1.0 / (len(x) * dt)] = 0.0
     omega_d = 2 * np.pi * frequency[int(np.argmax(spectrum))]
     # Envelope: peak magnitude in each half period, fitted in log scale.
     half = max(2, int(round(np.pi / omega_d / dt)))
@@ -287,7 +321,9 @@ def _hac_meat(jac: np.ndarray, residuals: np.ndarray, lags: int) -> np.ndarray:
     return meat
 
 
-def fit_damped_sinusoid(t: np.ndarray, theta: np.ndarray) -> DampedSinusoidFit:
+def fit_damped_sinusoid(
+    t: np.ndarray, theta: np.ndarray, *, amplitude_law: bool = True
+) -> DampedSinusoidFit:
     """Fit a pendulum's free response by nonlinear least squares (``curve_fit``).
 
     The model (see :class:`DampedSinusoidFit`) is a damped sinusoid whose
@@ -302,6 +338,10 @@ def fit_damped_sinusoid(t: np.ndarray, theta: np.ndarray) -> DampedSinusoidFit:
         Sample times (s), uniformly spaced.
     theta : array_like
         Measured angle (rad).
+    amplitude_law : bool, default True
+        Fit the frequency's amplitude dependence. ``False`` fits the linear model, a
+        constant frequency (what a linear second-order model of the pendulum assumes;
+        biased beyond small swings, chapter 1).
 
     Returns
     -------
@@ -320,9 +360,13 @@ def fit_damped_sinusoid(t: np.ndarray, theta: np.ndarray) -> DampedSinusoidFit:
     (a0, b0, c0), *_ = np.linalg.lstsq(basis, x, rcond=None)
 
     def model(tau_, *p):
+        if not amplitude_law:
+            return _linear_model(tau_, *p)
         return _pendulum_model(tau_, *p)
 
     def jac(tau_, *p):
+        if not amplitude_law:
+            return _linear_jacobian(tau_, p)
         return _jacobian(tau_, p, kappa=None)[0]
 
     params, pcov = curve_fit(
@@ -334,8 +378,11 @@ def fit_damped_sinusoid(t: np.ndarray, theta: np.ndarray) -> DampedSinusoidFit:
         params = np.array([sigma, wd, a, b, c])
         flip = np.diag([1.0, -1.0, 1.0, -1.0, 1.0])
         pcov = flip @ pcov @ flip
-    jacobian, d_kappa = _jacobian(tau, params)
-    residuals = x - _pendulum_model(tau, *params)
+    if amplitude_law:
+        jacobian, d_kappa = _jacobian(tau, params)
+    else:  # no amplitude law, so no error in it
+        jacobian, d_kappa = _linear_jacobian(tau, params), np.zeros_like(tau)
+    residuals = x - model(tau, *params)
     dof = max(1, len(x) - 5)
     variance = float(residuals @ residuals) / dof
     # curve_fit's pcov is (J^T J)^-1 s^2: right for white residuals only. The
@@ -378,7 +425,7 @@ def fit_damped_sinusoid(t: np.ndarray, theta: np.ndarray) -> DampedSinusoidFit:
         offset=float(c),
         residual_std=float(np.sqrt(variance)),
         t0=float(t[0]),
-        model=MODEL,
+        model=MODEL if amplitude_law else LINEAR_MODEL,
         decay_rate_std=float(np.sqrt(cov2[0, 0])),
         damped_frequency_std=float(np.sqrt(cov2[1, 1])),
         white_natural_frequency_std=float(np.sqrt(grad_wn @ white2 @ grad_wn)),

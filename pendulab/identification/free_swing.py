@@ -82,6 +82,7 @@ from .friction_law import (
     model_key,
     select_model,
 )
+from .release import held_samples
 from .swing_model import swing_trajectory
 
 __all__ = ["SAMPLES_PER_PERIOD", "PRESCREEN_MARGIN", "FreeSwingFit", "fit_free_swing"]
@@ -159,6 +160,9 @@ class FreeSwingFit:
         ``q``: one sample kept in ``q``.
     start_time, end_time : float
         The window fitted (s): the first and last samples.
+    held : float
+        How long the record shows the pendulum held still before its release (s), left
+        out of the fit (:mod:`~pendulab.identification.release`); 0 if it starts in motion.
     reference_time, reference_angle : float
         The first extremum of the fitted swing, where it is at rest: time (s)
         and angle as read (rad).
@@ -207,6 +211,7 @@ class FreeSwingFit:
     evaluations: int
     converged: bool
     warnings: tuple = ()
+    held: float = 0.0
 
     def simulate(self, t: np.ndarray) -> np.ndarray:
         """The fitted swing at times ``t``.
@@ -385,7 +390,8 @@ def fit_free_swing(
         Sample times (s), uniformly spaced.
     theta : array_like
         Measured angle (rad), as read by the sensor: any offset, any
-        amplitude below the inverted position, starting anywhere in the swing.
+        amplitude below the inverted position, starting anywhere in the swing
+        or held still before the release (those samples are left out).
     friction : "auto", str or tuple of str
         ``"auto"`` chooses the friction terms by the BIC rule of the module
         docstring; otherwise the terms to fit, from ``"viscous"``,
@@ -415,7 +421,12 @@ def fit_free_swing(
     if not (np.isfinite(scale_uncertainty) and scale_uncertainty >= 0):
         raise ValueError(f"scale_uncertainty must be >= 0, got {scale_uncertainty:g}")
     t, x = _validated(t, theta)
+    t_start = float(t[0])
     cycles = measure_half_cycles(t, x)
+    held = held_samples(t, x, cycles)
+    if held:  # the samples before the release are not a free swing
+        t, x = t[held:], x[held:]
+        cycles = measure_half_cycles(t, x)
     if np.max(cycles.amplitudes) >= 0.99 * np.pi:
         raise ValueError("free swing goes over the top: amplitude of pi rad or more")
     notes = []
@@ -563,4 +574,5 @@ def fit_free_swing(
         evaluations=sum(c.evaluations for c in fitted.values()),
         converged=chosen.converged,
         warnings=tuple(notes),
+        held=float(t[0] - t_start) if held else 0.0,
     )

@@ -59,7 +59,9 @@ class Experiment:
         When the command steps (s).
     recording_start : float
         Time from the release to the first sample of a free response (s): a
-        recording that starts mid-swing. 0 (the default) starts at the release.
+        recording that starts mid-swing. 0 (the default) starts at the release;
+        a negative value starts that long before it, the pendulum held still at
+        ``initial_angle``.
     """
 
     name: str
@@ -194,16 +196,16 @@ def _free_swing_recording(
     truth: TruthModel, experiment: Experiment, t: np.ndarray, warm_up: int, rng
 ) -> pd.DataFrame:
     """A free response by :func:`free_swing`, read by the encoder or the IMU."""
-    if experiment.recording_start < 0:
-        raise ValueError(f"recording_start must be >= 0 s, got {experiment.recording_start:g}")
     dt = truth.sample_time
     start = experiment.recording_start
     if truth.encoder is not None:
-        theta, _ = free_swing(truth.pendulum, experiment.initial_angle, start + t)
+        # Before the release (start < 0) the pendulum is held at its release angle.
+        since_release = np.maximum(start + t, 0.0)
+        theta, _ = free_swing(truth.pendulum, experiment.initial_angle, since_release)
         return pd.DataFrame({"t": t, "theta": truth.encoder.measure(theta, rng)})
     # The IMU runs through the swing since the release, after warming up at the release angle.
-    before = int(np.floor(start / dt + 1e-9))
-    since_release = start + np.arange(-before, len(t)) * dt
+    before = max(0, int(np.floor(start / dt + 1e-9)))
+    since_release = np.maximum(start + np.arange(-before, len(t)) * dt, 0.0)
     theta, rate = free_swing(truth.pendulum, experiment.initial_angle, since_release)
     theta = np.concatenate([np.full(warm_up, float(experiment.initial_angle)), theta])
     rate = np.concatenate([np.zeros(warm_up), rate])

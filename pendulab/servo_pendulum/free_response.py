@@ -19,6 +19,8 @@ import numpy as np
 
 from ..data import Recording
 from ..identification.free_swing import FreeSwingFit, fit_free_swing
+from ..identification.friction_law import measure_half_cycles
+from ..identification.release import held_samples
 from . import identification
 from .identification import PendulumIdentification
 
@@ -50,6 +52,9 @@ class FreeResponseIdentification:
         The largest swing from the offset (rad).
     warnings : list of str
         One line each: what a user should know about the recording.
+    held : float
+        How long the recording shows the pendulum held still before its release (s): those
+        samples are left out of both fits (:mod:`~pendulab.identification.release`).
     """
 
     linear: PendulumIdentification
@@ -57,6 +62,7 @@ class FreeResponseIdentification:
     model: str
     amplitude: float
     warnings: list[str] = field(default_factory=list)
+    held: float = 0.0
 
     @property
     def natural_frequency(self) -> float:
@@ -74,11 +80,13 @@ class FreeResponseIdentification:
             ``damping_ratio`` and their ``_std`` (rad/s, dimensionless) and ``estimator``
             from the chosen estimator; plus ``model``, ``amplitude`` (rad), ``friction``
             (``viscous_damping_ratio``, ``quadratic_drag`` (1/rad) and ``coulomb_friction``
-            (rad/s²), each with its ``_std``; None where not estimated) and ``warnings``.
+            (rad/s²), each with its ``_std``; None where not estimated), ``held`` (s) and
+            ``warnings``.
         """
         out = self.linear.to_dict()
         out["model"] = self.model
         out["amplitude"] = float(self.amplitude)
+        out["held"] = float(self.held)
         if self.model == "nonlinear":
             s = self.swing
             out["natural_frequency"] = float(s.natural_frequency)
@@ -145,6 +153,14 @@ def identify_free_response(
     """
     if model not in MODELS:
         raise ValueError(f"model must be one of {', '.join(MODELS)}, got {model!r}")
+    held, first_sample = _held_start(recording), float(recording.t[0])
+    if held:  # before the release it is not a free response: left out of both fits
+        recording = Recording.from_arrays(
+            recording.source,
+            "pendulum",
+            t=recording.t[held:],
+            theta=recording["theta"][held:],
+        )
     linear = identification.identify_pendulum(recording)
     t, theta = recording.t, recording["theta"]
     fit = linear.fit
@@ -181,4 +197,15 @@ def identify_free_response(
     elif model == "auto":
         dry = "coulomb" in swing.friction_terms
         model = "nonlinear" if amplitude > LINEAR_RANGE or mid_swing or dry else "linear"
-    return FreeResponseIdentification(linear, swing, model, amplitude, warnings)
+    held_time = float(recording.t[0]) - first_sample if held else 0.0
+    return FreeResponseIdentification(linear, swing, model, amplitude, warnings, held_time)
+
+
+def _held_start(recording: Recording) -> int:
+    """Leading samples of the pendulum held before its release (0 if none can be told)."""
+    t, theta = recording.t, recording["theta"]
+    try:
+        cycles = measure_half_cycles(t, theta)
+    except ValueError:  # not a swing: identify_pendulum says why, in its own words
+        return 0
+    return held_samples(t, theta, cycles)

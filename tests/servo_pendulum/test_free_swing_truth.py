@@ -105,13 +105,6 @@ def test_an_encoder_reads_the_swing_in_steps_from_its_zero():
         (lambda: free_swing(PendulumTruth(), np.pi, [0.0]), "release angle"),
         (lambda: free_swing(PendulumTruth(), 0.5, [0.1, 0.0]), "non-decreasing"),
         (lambda: free_swing(PendulumTruth(), 0.5, [-0.1]), "non-negative"),
-        (
-            lambda: simulate_experiment(
-                TruthModel(encoder=Encoder(0.001)),
-                Experiment("x", "pendulum", 1.0, initial_angle=0.3, recording_start=-1.0),
-            ),
-            "recording_start",
-        ),
     ],
 )
 def test_bad_free_swings_raise(call, message):
@@ -129,3 +122,15 @@ def test_forced_experiments_smooth_the_dry_friction_sign():
         plain = dynamics(base, 15.4, 1.135, 0.3)(0.0, state)[1]
         friction = dynamics(dry, 15.4, 1.135, 0.3)(0.0, state)[1] - plain
         assert friction == pytest.approx(expected, abs=1e-12)
+
+
+def test_a_negative_recording_start_holds_the_pendulum_before_the_release():
+    pendulum = PendulumTruth(6.3, 0.002, 0.0, 0.3)
+    truth = TruthModel(pendulum=pendulum, sample_time=1e-3, encoder=Encoder(1e-9))
+    held = simulate_experiment(
+        truth, Experiment("x", "pendulum", 2.0, initial_angle=0.5, recording_start=-0.5)
+    )
+    at_release = simulate_experiment(truth, Experiment("x", "pendulum", 1.5, initial_angle=0.5))
+    theta = held["theta"].to_numpy()
+    assert np.all(np.abs(theta[:501] - 0.5) < 1e-9)  # held until t = 0.5 s, the release
+    np.testing.assert_allclose(theta[500:], at_release["theta"].to_numpy(), atol=1e-9)
