@@ -62,10 +62,11 @@ def _pendulum(args) -> int:
     if chosen.swing is not None:
         s = chosen.swing
         print(
-            f"  nonlinear fit      omega_n = {s.natural_frequency:.4f} +/- "
-            f"{s.natural_frequency_std:.4f} rad/s, zeta = {s.damping_ratio:.5f} +/- "
-            f"{s.damping_ratio_std:.5f}, drag c = {s.quadratic_drag:.4g} 1/rad, "
-            f"dry mu = {s.coulomb_friction:.4g} rad/s^2 ({s.friction_law})"
+            f"  nonlinear fit      omega_n = {s.natural_frequency:.5f} +/- "
+            f"{s.natural_frequency_std:.2g} rad/s, zeta = {s.damping_ratio:.5f} +/- "
+            f"{s.damping_ratio_std:.2g}, drag c = {s.quadratic_drag:.4g} +/- "
+            f"{s.quadratic_drag_std:.2g} 1/rad, dry mu = {s.coulomb_friction:.4g} +/- "
+            f"{s.coulomb_friction_std:.2g} rad/s^2 ({s.friction_law})"
         )
     print(
         f"  natural frequency  {fit.natural_frequency:.4f} +/- "

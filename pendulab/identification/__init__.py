@@ -7,7 +7,16 @@
 * :mod:`~pendulab.identification.step_response`: two-pole step fits, with and
   without dead time, and the settling-time rule;
 * :mod:`~pendulab.identification.noise_study`: how sensor noise moves the
-  free-response estimators.
+  free-response estimators;
+* :mod:`~pendulab.identification.free_swing`: the nonlinear free-swing fit (any
+  release, viscous, quadratic and dry friction), on the integrator of
+  :mod:`~pendulab.identification.swing_model`;
+* :mod:`~pendulab.identification.friction_law`: which friction law a free swing
+  follows, from its half cycles;
+* :mod:`~pendulab.identification.release`: a recording that starts before the release.
+
+The last four are imported by name (``from pendulab.identification import free_swing``),
+not re-exported here.
 
 The identification chain of one rig (which recordings, which model, the gain
 ``K``) belongs to that rig's subpackage, e.g.

@@ -6,11 +6,13 @@ Plot functions take numbers (arrays, models) and return the matplotlib
 * :mod:`~pendulab.plotting.style`: the style, the colours and :func:`figure`;
 * :mod:`~pendulab.plotting.time_responses`: signals against time;
 * :mod:`~pendulab.plotting.sweeps`: curves against a parameter;
+* :mod:`~pendulab.plotting.friction`: the friction-law diagnostic;
 * :mod:`~pendulab.plotting.frequency`: Bode diagrams and Nyquist plots;
 * :mod:`~pendulab.plotting.root_locus`: root loci.
 """
 
 from .frequency import plot_bode, plot_nyquist
+from .friction import plot_friction_laws
 from .root_locus import plot_root_locus
 from .style import COLORS, CURVE_COLORS, LEGEND_OUTSIDE, STYLE, figure, use_style
 from .sweeps import plot_local_damping, plot_noise_sensitivity, plot_parameter_sweep, plot_xy
@@ -30,6 +32,7 @@ __all__ = [
     "plot_local_damping",
     "plot_xy",
     "plot_parameter_sweep",
+    "plot_friction_laws",
     "plot_bode",
     "plot_nyquist",
     "plot_root_locus",

@@ -6,6 +6,9 @@
 * :mod:`~pendulab.servo_pendulum.experiments`: the recordings synthesized on it;
 * :mod:`~pendulab.servo_pendulum.identification`: pendulum, servo, and the
   whole chain on a folder of recordings;
+* :mod:`~pendulab.servo_pendulum.free_response`: the estimator valid for a free response;
+* :mod:`~pendulab.servo_pendulum.large_swings`: the estimators from any release, with dry
+  friction;
 * :mod:`~pendulab.servo_pendulum.plant_gain`: the gain ``K`` of the full plant.
 """
 
@@ -38,6 +41,7 @@ _SUBMODULES = (
     "experiments",
     "free_response",
     "identification",
+    "large_swings",
     "models",
     "plant_gain",
     "truth",
@@ -48,6 +52,7 @@ __all__ = [
     "experiments",
     "free_response",
     "identification",
+    "large_swings",
     "models",
     "plant_gain",
     "truth",

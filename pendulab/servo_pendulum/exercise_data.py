@@ -22,6 +22,12 @@ book's :data:`~pendulab.servo_pendulum.truth.REFERENCE_TRUTH` in every part:
 * a **closed-loop tap under another gain**: P control with ``k_p`` = -0.6
   (backward difference), dead time 0.092 s, a tap of 0.6 rad/s.
 
+One more recording, ``pendulum_large_swing.csv``, has rig B's pendulum on an
+encoder bench (:data:`EXERCISE_BENCH_TRUTH`) for chapter 1's large-swing
+exercise: its bearing adds dry friction ``mu`` = 0.2 rad/s², a 0.09° encoder
+(zero 0.03 rad off the rest) reads it at 1 kHz, and the 5 s recording starts
+0.52 s after a release from 140°, mid-swing.
+
 The files are laid out like ``data/`` (same names and columns), so
 ``python -m pendulab identify rig data/exercises`` runs the whole
 identification chain on them. ``data/README.md`` lists each file, its truth
@@ -30,13 +36,14 @@ and the exercise that uses it.
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
 from ..controllers import PID
-from ..sensors import Imu
+from ..sensors import Encoder, Imu
 from .experiments import (
     Experiment,
     LoopExperiment,
@@ -49,6 +56,9 @@ from .truth import PendulumTruth, ServoTruth, TruthModel
 __all__ = [
     "EXERCISE_TRUTH",
     "EXERCISE_EXPERIMENTS",
+    "EXERCISE_BENCH_TRUTH",
+    "EXERCISE_BENCH_EXPERIMENTS",
+    "exercise_files",
     "exercise_dead_times",
     "exercise_recordings",
     "write_exercise_data",
@@ -87,6 +97,40 @@ EXERCISE_EXPERIMENTS: list[Experiment | LoopExperiment] = [
 ]
 
 
+#: Rig B's pendulum on an encoder bench with a dry bearing: the truth of ``pendulum_large_swing``.
+EXERCISE_BENCH_TRUTH = TruthModel(
+    pendulum=replace(EXERCISE_TRUTH.pendulum, coulomb_friction=0.2),
+    sample_time=1e-3,
+    encoder=Encoder(resolution=float(np.deg2rad(0.09)), zero_angle=0.03),
+    seed=EXERCISE_TRUTH.seed + 50,
+)
+
+#: The bench's recordings: one large release, recorded from mid-swing.
+EXERCISE_BENCH_EXPERIMENTS: list[Experiment] = [
+    Experiment(
+        "pendulum_large_swing",
+        "pendulum",
+        duration=5.0,
+        initial_angle=np.deg2rad(140.0),
+        recording_start=0.52,
+    ),
+]
+
+
+def exercise_files() -> list[tuple[TruthModel, Experiment | LoopExperiment]]:
+    """Every recording of ``data/exercises/`` with the rig it is recorded on.
+
+    Returns
+    -------
+    list of (TruthModel, Experiment or LoopExperiment)
+        Rig B's recordings (:data:`EXERCISE_EXPERIMENTS`), then the bench's, in the
+        order they are written.
+    """
+    return [(EXERCISE_TRUTH, e) for e in EXERCISE_EXPERIMENTS] + [
+        (EXERCISE_BENCH_TRUTH, e) for e in EXERCISE_BENCH_EXPERIMENTS
+    ]
+
+
 def exercise_dead_times() -> dict[str, float]:
     """The dead time each exercise recording was synthesized with.
 
@@ -96,7 +140,7 @@ def exercise_dead_times() -> dict[str, float]:
         File stem (e.g. ``"servo_step_minus_pi_6"``) to the servo's dead time
         in that experiment (s); the free response has none (0 s).
     """
-    return {e.name: e.delay for e in EXERCISE_EXPERIMENTS}
+    return {e.name: e.delay for _, e in exercise_files()}
 
 
 def exercise_recordings() -> dict[str, pd.DataFrame]:
@@ -110,7 +154,9 @@ def exercise_recordings() -> dict[str, pd.DataFrame]:
         ``t, u, phi``; the plant steps ``t, u, theta``; the tap
         ``t, r, u, theta``.
     """
-    return synthesize(EXERCISE_TRUTH, EXERCISE_EXPERIMENTS)
+    return synthesize(EXERCISE_TRUTH, EXERCISE_EXPERIMENTS) | synthesize(
+        EXERCISE_BENCH_TRUTH, EXERCISE_BENCH_EXPERIMENTS
+    )
 
 
 def write_exercise_data(folder: str | Path) -> list[Path]:
@@ -125,11 +171,12 @@ def write_exercise_data(folder: str | Path) -> list[Path]:
     Returns
     -------
     list of pathlib.Path
-        The files written, in the order of :data:`EXERCISE_EXPERIMENTS`.
+        The files written, in the order of :func:`exercise_files`.
 
     Raises
     ------
     NotADirectoryError
         If ``folder`` exists and is not a folder.
     """
-    return write_reference_data(folder, EXERCISE_TRUTH, EXERCISE_EXPERIMENTS)
+    written = write_reference_data(folder, EXERCISE_TRUTH, EXERCISE_EXPERIMENTS)
+    return written + write_reference_data(folder, EXERCISE_BENCH_TRUTH, EXERCISE_BENCH_EXPERIMENTS)

@@ -26,6 +26,7 @@ from pendulab.servo_pendulum.exercise_data import (
     EXERCISE_EXPERIMENTS,
     EXERCISE_TRUTH,
     exercise_dead_times,
+    exercise_files,
     exercise_recordings,
     write_exercise_data,
 )
@@ -51,7 +52,7 @@ def pendulum(free_response):
 def test_regenerated_exercise_data_is_byte_identical(tmp_path):
     shipped = sorted(FOLDER.glob("*.csv"))
     written = write_exercise_data(tmp_path / "exercises")
-    assert [p.name for p in written] == [f"{e.name}.csv" for e in EXERCISE_EXPERIMENTS]
+    assert [p.name for p in written] == [f"{e.name}.csv" for _, e in exercise_files()]
     assert sorted(p.name for p in written) == [p.name for p in shipped]
     for path in written:
         assert path.read_bytes() == (FOLDER / path.name).read_bytes(), path.name
@@ -65,10 +66,10 @@ def test_regenerated_exercise_data_is_byte_identical(tmp_path):
 
 def test_files_are_small_and_load_as_their_kind():
     sizes = {}
-    for experiment in EXERCISE_EXPERIMENTS:
+    for truth, experiment in exercise_files():
         path = FOLDER / f"{experiment.name}.csv"
         recording = load_recording(path, experiment.kind)
-        assert len(recording) == round(experiment.duration / EXERCISE_TRUTH.sample_time)
+        assert len(recording) == round(experiment.duration / truth.sample_time)
         sizes[path.name] = path.stat().st_size
     assert max(sizes.values()) < 200_000, sizes
     assert sum(sizes.values()) < 1_000_000, sizes
@@ -81,7 +82,7 @@ def test_the_truth_is_another_rig():
     assert EXERCISE_TRUTH.plant_gain != REFERENCE_TRUTH.plant_gain
     assert EXERCISE_TRUTH.seed != REFERENCE_TRUTH.seed
     delays = exercise_dead_times()
-    assert set(delays) == {e.name for e in EXERCISE_EXPERIMENTS}
+    assert set(delays) == {e.name for _, e in exercise_files()}
     servo_delays = [delays[p.stem] for p in SERVO_FILES]
     assert min(servo_delays) > 0.06  # longer than the book's worst case
 

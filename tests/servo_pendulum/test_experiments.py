@@ -12,7 +12,7 @@ import pendulab
 from pendulab.cli import main
 from pendulab.controllers import PID
 from pendulab.sensors import Imu
-from pendulab.servo_pendulum.exercise_data import EXERCISE_EXPERIMENTS
+from pendulab.servo_pendulum.exercise_data import exercise_files
 from pendulab.servo_pendulum.experiments import (
     REFERENCE_EXPERIMENTS,
     REFERENCE_LOOP_EXPERIMENTS,
@@ -50,7 +50,7 @@ def test_regenerated_reference_data_is_byte_identical(tmp_path, capsys):
     # recordings (data/exercises) beside them.
     assert main(["synthesize", str(tmp_path / "second")]) == 0
     exercises = sorted((pendulab.DATA_DIR / "exercises").glob("*.csv"))
-    assert len(exercises) == len(EXERCISE_EXPERIMENTS)
+    assert len(exercises) == len(exercise_files())
     assert capsys.readouterr().out.count("wrote") == len(shipped) + len(exercises)
     for path in first:
         assert (tmp_path / "second" / path.name).read_bytes() == path.read_bytes()
