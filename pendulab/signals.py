@@ -114,10 +114,13 @@ def extrema(t: np.ndarray, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Times and signed values of the extrema of an oscillation about zero, one per half period.
 
     The peaks of ``|x|`` are found by :func:`scipy.signal.find_peaks` with a
-    minimum distance of three quarters of the half period (the median interval
-    between zero crossings), so that noise on a lobe cannot give it two peaks
-    while consecutive lobes both keep theirs. The first and last lobes, cut by
-    the ends of the record, are dropped.
+    minimum distance of three quarters of the half period, so that noise on a
+    lobe cannot give it two peaks while consecutive lobes both keep theirs. The
+    half period is the median interval between crossings of zero counted with
+    :func:`crossing_indices`' dead band: noise about zero, dense at a fast
+    sample rate, would otherwise add crossings and halve it. The first and last
+    lobes, cut by the ends of the record (its first and last zero crossings),
+    are dropped.
 
     Parameters
     ----------
@@ -136,9 +139,10 @@ def extrema(t: np.ndarray, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     t = np.asarray(t, dtype=float)
     x = np.asarray(x, dtype=float)
     zero_crossings = np.flatnonzero(np.signbit(x[1:]) != np.signbit(x[:-1])) + 1
-    if len(zero_crossings) < 2:
+    swings = crossing_indices(x, rest=0.0)
+    if len(zero_crossings) < 2 or len(swings) < 2:
         return np.zeros(0), np.zeros(0)
-    half_period = float(np.median(np.diff(zero_crossings)))
+    half_period = float(np.median(np.diff(swings)))
     peaks, _ = find_peaks(np.abs(x), distance=max(1, int(0.75 * half_period)))
     # Keep the peaks of complete lobes: between the first and last zero crossings.
     inside = (peaks > zero_crossings[0]) & (peaks < zero_crossings[-1])

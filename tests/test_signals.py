@@ -18,6 +18,7 @@ from pendulab.signals import (
     crossing_indices,
     extrema,
     level_crossings,
+    oscillation_centre,
     peak_envelope,
     rest_value,
     reversal_fraction,
@@ -201,3 +202,78 @@ def test_alternation_amplitude_refuses_windows_that_do_not_fit():
     t = np.arange(0.0, 1.0, 0.01)
     with pytest.raises(ValueError, match="no window"):
         alternation_amplitude(t, t, 0.9, 0.5)
+
+
+# --------------------------------------------------------------------------- oscillation centre
+# A lightly damped swing (omega_n = 10.9 rad/s, zeta = 0.01, 1 kHz) about c = 0.3. The median of
+# a sinusoid over a non-whole number of periods is off by a fraction of the amplitude that falls
+# with the number of periods; the last tenth's median is wherever the record happens to stop.
+def offset_swing(t, amplitude, centre=0.3, wn=10.9, zeta=0.01):
+    sigma, wd = zeta * wn, wn * np.sqrt(1 - zeta**2)
+    return centre + amplitude * np.exp(-sigma * t) * np.cos(wd * t)
+
+
+@pytest.mark.parametrize(
+    "periods, measured, tail_off",
+    # Measured |centre - 0.3| / amplitude: 0.110 at 4.6 periods, 0.028 at 12.6; the last
+    # tenth's median is off by 0.516 and 0.187 of the amplitude there.
+    [(4.6, 0.110, 0.45), (12.6, 0.028, 0.15)],
+)
+def test_oscillation_centre_of_a_swing_cut_mid_swing(periods, measured, tail_off):
+    amplitude = 0.2
+    period = 2 * np.pi / (10.9 * np.sqrt(1 - 0.01**2))
+    t = np.arange(0.0, periods * period, 1e-3)
+    x = offset_swing(t, amplitude)
+    tail = float(np.median(x[-len(x) // 10 :]))
+    assert abs(tail - 0.3) > tail_off * amplitude  # why the final value will not do
+    assert oscillation_centre(x) == pytest.approx(0.3, abs=3 * measured * amplitude)
+
+
+def test_oscillation_centre_of_a_held_start():
+    # Held 1.5 s at 0.3 + 0.5 rad, then released: measured centre 0.055 of the amplitude off
+    # (tolerance 0.17); the overall median is 0.33 of it off, pulled by the held samples.
+    amplitude = 0.5
+    t = np.arange(0.0, 6.5, 1e-3)
+    x = offset_swing(np.clip(t - 1.5, 0.0, None), amplitude)
+    assert abs(float(np.median(x)) - 0.3) > 0.3 * amplitude
+    assert oscillation_centre(x) == pytest.approx(0.3, abs=0.17 * amplitude)
+
+
+def test_oscillation_centre_without_a_swing_is_the_final_value():
+    t = np.arange(0.0, 5.0, 0.01)
+    for x in (0.3 + np.exp(-t), 1.0 - np.exp(-t)):  # the median is crossed one way only
+        final = float(np.median(x[-len(x) // 10 :]))
+        assert oscillation_centre(x) == final
+        assert abs(final - float(np.median(x))) > 0.07  # not the overall median
+    assert oscillation_centre(np.full(50, 0.7)) == 0.7
+
+
+def test_crossing_indices_about_an_explicit_rest():
+    # 0.3 + cos(2 pi t) cut at 9.6 s crosses 0.3 at k/2 + 1/4 s (19 times); past each crossing
+    # the first sample outside the +/- 0.1 band (10 % of the largest excursion, 1, about 0.3).
+    dt = 0.01
+    t = np.arange(0.0, 9.6, dt)
+    x = 0.3 + np.cos(2 * np.pi * t)
+    indices = crossing_indices(x, rest=0.3)
+    crossings = 0.25 + 0.5 * np.arange(19) + np.arcsin(0.1) / (2 * np.pi)
+    np.testing.assert_array_equal(indices, np.ceil(crossings / dt - 1e-9).astype(int))
+    # The last tenth's median (the default rest) is 0.063 above 0.3 here: other samples.
+    assert abs(np.median(x[-len(x) // 10 :]) - 0.3) > 0.05
+    assert not np.array_equal(crossing_indices(x), indices)
+    # A rest above every sample is never crossed.
+    assert len(crossing_indices(x, rest=2.0)) == 0
+
+
+def test_rest_value_of_a_noisy_fast_recording():
+    # 0.1-degree noise at 1 kHz crosses zero many times near each zero crossing; counted without
+    # a dead band, those crossings halved the half period and let noise peaks through: the rest
+    # value was 0.10-0.12 rad off (truth 0) for 6 of these 40 seeds. Measured now: every seed
+    # within 5.2e-4 rad (tolerance 1.5e-3).
+    t = np.arange(0.0, 5.0, 1e-3)
+    wn, zeta = 10.9, 0.01
+    clean = np.deg2rad(10.0) * np.exp(-zeta * wn * t) * np.cos(wn * np.sqrt(1 - zeta**2) * t)
+    errors = [
+        abs(rest_value(t, clean + np.random.default_rng(seed).normal(0, np.deg2rad(0.1), t.size)))
+        for seed in range(40)
+    ]
+    assert max(errors) < 1.5e-3

@@ -57,7 +57,10 @@ def held_samples(t: np.ndarray, theta: np.ndarray, cycles: SwingHalfCycles) -> i
         return 0
     leave = int(outside[0])
     with np.errstate(over="ignore", invalid="ignore"):
-        acceleration = cycles.natural_frequency**2 * abs(np.sin(start - cycles.offset))
+        # numpy scalars, so that absurd units overflow to inf instead of raising
+        acceleration = np.float64(cycles.natural_frequency) ** 2 * abs(
+            np.sin(start - cycles.offset)
+        )
         departure = np.sqrt(2.0 * band / acceleration) if acceleration > 0.0 else np.inf
     if not np.isfinite(departure):  # no pull to tell a hold by (or absurd units)
         return 0

@@ -193,8 +193,8 @@ def release_errors(sweep: pd.DataFrame, natural_frequency: float) -> pd.DataFram
     Returns
     -------
     pandas.DataFrame
-        Index: the release (°, rounded to 1e-6); one column per :data:`ESTIMATORS` entry, named by it:
-        ``100 (omega_n / natural_frequency - 1)`` (%).
+        Index: the release (°, rounded to 1e-6); one column per :data:`ESTIMATORS`
+        entry, named by it: ``100 (omega_n / natural_frequency - 1)`` (%).
     """
     errors = {
         name: 100.0 * (sweep[column].to_numpy() / natural_frequency - 1.0)
