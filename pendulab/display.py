@@ -173,14 +173,24 @@ def glue_values(values: dict, prefix: str = "") -> None:
     -------
     None
     """
-    from myst_nb import glue
+    from IPython.display import display as show
+    from myst_nb.ext.glue import GLUE_PREFIX
 
     for name, value in values.items():
         if isinstance(value, (bool, np.bool_)):
             raise TypeError(f"{prefix}{name}: glue a number, not a truth value")
         if not isinstance(value, str) and (np.isscalar(value) or np.ndim(value) == 0):
             value = float(value)  # also a 0-d array, e.g. the max of a python-control signal
-        glue(f"{prefix}{name}", value, display=False)
+        if not isinstance(value, (float, str)):
+            raise TypeError(f"{prefix}{name}: glue a number or a text, not {type(value).__name__}")
+        # The record myst_nb.glue(name, value, display=False) writes (tests/test_display.py
+        # checks they are equal), without running every IPython formatter on each number:
+        # 0.4 of its 0.7 ms, over the book's ~2,300 glued values.
+        show(
+            {GLUE_PREFIX + "text/plain": repr(value)},
+            raw=True,
+            metadata={"scrapbook": {"name": f"{prefix}{name}", "mime_prefix": GLUE_PREFIX}},
+        )
 
 
 def glue_numbers(values: dict, prefix: str = "text.") -> None:

@@ -151,16 +151,51 @@ def test_table_rejects_missing_cells_and_bad_labels(frame, options, message):
         table(frame, **({"label": "tbl-t", "caption": "t."} | options))
 
 
+def _captured_glue(monkeypatch, values, use_myst):
+    """The display records of ``values`` glued by myst_nb.glue or by display.glue_values."""
+    import IPython.display
+    import myst_nb.ext.glue
+
+    records = []
+
+    def capture(data, raw=False, metadata=None):
+        records.append((data, metadata))
+
+    monkeypatch.setattr(IPython.display, "display", capture)
+    monkeypatch.setattr(myst_nb.ext.glue, "ipy_display", capture)
+    if use_myst:
+        for name, value in values.items():
+            myst_nb.ext.glue.glue(name, value, display=False)
+    else:
+        from pendulab.display import glue_values
+
+        glue_values(values)
+    return records
+
+
+def test_glue_values_writes_the_records_of_myst_nb_glue(monkeypatch):
+    # The book's prose reads these records; glue_values writes them itself, for speed.
+    values = {
+        "wn": 10.900132412,
+        "negative": -0.00034,
+        "tiny": 1.2e-300,
+        "text": "−0.12 ± 0.0026 rad/s (a “quoted” text, ' and \\)",
+        "long": "x" * 300,
+    }
+    ours = _captured_glue(monkeypatch, values, use_myst=False)
+    theirs = _captured_glue(monkeypatch, values, use_myst=True)
+    assert ours == theirs
+
+
 def test_glue_values_glues_a_zero_dimensional_array_as_a_number(monkeypatch):
-    import myst_nb
-
-    glued = {}
-    monkeypatch.setattr(myst_nb, "glue", lambda name, value, display: glued.update({name: value}))
-    from pendulab.display import glue_values
-
-    glue_values({"peak": np.max(np.array([[0.5, 2.0]]), axis=1)[0], "zero_d": np.array(3.0)})
-    assert glued == {"peak": 2.0, "zero_d": 3.0}
-    assert all(type(v) is float for v in glued.values())
+    values = {"peak": np.max(np.array([[0.5, 2.0]]), axis=1)[0], "zero_d": np.array(3.0)}
+    records = _captured_glue(monkeypatch, values, use_myst=False)
+    assert [r[0] for r in records] == [
+        {"application/papermill.record/text/plain": "2.0"},
+        {"application/papermill.record/text/plain": "3.0"},
+    ]
+    with pytest.raises(TypeError, match="not list"):
+        _captured_glue(monkeypatch, {"x": [1.0, 2.0]}, use_myst=False)
 
 
 def test_roots_write_a_slow_real_root_in_powers_of_ten_not_as_zero():
