@@ -178,7 +178,9 @@ def dominant_pole_magnitudes(
     return np.array(magnitudes)
 
 
-def unstable_dead_times(plant: ct.LTI, controller: ct.TransferFunction, dead_times) -> np.ndarray:
+def unstable_dead_times(
+    plant: ct.LTI, controller: ct.TransferFunction, dead_times, magnitudes=None
+) -> np.ndarray:
     """The intervals of dead time over which the sampled loop is unstable.
 
     Each sign change of ``max |z| - 1`` on the grid is solved for by
@@ -195,6 +197,9 @@ def unstable_dead_times(plant: ct.LTI, controller: ct.TransferFunction, dead_tim
     dead_times : array_like
         Increasing grid of dead times (s), fine enough not to step over a
         whole interval.
+    magnitudes : array_like, optional
+        :func:`dominant_pole_magnitudes` of this loop on this grid, if already
+        computed (dimensionless); computed here otherwise.
 
     Returns
     -------
@@ -202,7 +207,11 @@ def unstable_dead_times(plant: ct.LTI, controller: ct.TransferFunction, dead_tim
         Shape ``(k, 2)``: start and end of each unstable interval (s).
     """
     grid = np.asarray(dead_times, dtype=float)
-    excess = dominant_pole_magnitudes(plant, controller, grid) - 1.0
+    if magnitudes is None:
+        magnitudes = dominant_pole_magnitudes(plant, controller, grid)
+    excess = np.asarray(magnitudes, dtype=float) - 1.0
+    if excess.shape != grid.shape:
+        raise ValueError(f"magnitudes has shape {excess.shape}, the grid {grid.shape}")
 
     def f(d):
         return float(np.abs(delayed_loop_poles(plant, controller, d)[0])) - 1.0

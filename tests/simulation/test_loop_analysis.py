@@ -468,6 +468,14 @@ def test_tustin_pd_is_unstable_only_in_windows_of_dead_time():
     for start, end in intervals:
         assert dominant_pole_magnitudes(PLANT, controller, [(start + end) / 2])[0] > 1
     assert dominant_pole_magnitudes(PLANT, controller, [0.05, 0.065]).max() < 1
+    # The magnitudes already computed on the grid give the same windows, and must match it.
+    grid = np.linspace(0.0, 0.1, 101)
+    reused = unstable_dead_times(
+        PLANT, controller, grid, dominant_pole_magnitudes(PLANT, controller, grid)
+    )
+    np.testing.assert_array_equal(reused, intervals)
+    with pytest.raises(ValueError, match="shape"):
+        unstable_dead_times(PLANT, controller, grid, np.ones(5))
 
 
 def test_critical_gain_of_a_delayed_first_order_loop():
