@@ -185,3 +185,26 @@ def test_held_start_case():
     assert chosen.model == "nonlinear"  # 60 degrees, dry friction
     assert not any("mid-swing" in w for w in chosen.warnings)
     assert chosen.natural_frequency == pytest.approx(WN, rel=6e-7)
+
+
+def test_release_table_shows_each_estimate_with_its_deviation(sweep):
+    table = large_swings.release_table(sweep, large_swings.BENCH_TRUTH.pendulum)
+    assert list(table.index) == ["20", "130"]
+    row = table.loc["130"]
+    # The standard deviation to two significant digits, the value to the same decimals.
+    value, std = row["nonlinear fit, ωₙ (rad/s)"].split(" ± ")
+    assert len(std.replace("0.", "").lstrip("0")) == 2
+    assert len(value.split(".")[1]) == len(std.split(".")[1])
+    assert float(value) == pytest.approx(sweep["nonlinear"].iloc[1], abs=float(std))
+    # The linear model's error, with a Unicode minus: 21 % low at 130 deg (see above).
+    assert row["linear model, ωₙ error (%)"].startswith("−21.")
+
+
+def test_friction_case_table_names_the_truth_and_both_findings(cases):
+    table = large_swings.friction_case_table(cases)
+    assert list(table.index) == list(cases)
+    assert table.loc["coulomb", "truth"] == "μ = 2.000 rad/s²"
+    for name in cases:
+        assert table.loc[name, "half-cycle diagnostic"].startswith(f"{name}: ")
+        assert table.loc[name, "nonlinear fit"].startswith(f"{name}: ")
+        assert " ± " in table.loc[name, "nonlinear fit"]
