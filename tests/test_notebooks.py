@@ -40,3 +40,15 @@ def test_figure_cells_show_one_figure_and_nothing_else(path):
 def test_first_cell_says_how_to_run_the_notebook(path):
     first = "".join(json.loads(path.read_text())["cells"][0]["source"])
     assert "Running this notebook" in first and "make venv" in first
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
+def test_every_glue_key_is_glued_once(path):
+    """The book build warns (and -W fails) on a key glued twice: the prose would read either."""
+    seen = {}
+    for i, cell in enumerate(_code_cells(path)):
+        for output in cell.get("outputs", []):
+            name = output.get("metadata", {}).get("scrapbook", {}).get("name")
+            if name is not None:
+                assert name not in seen, f"{path.name}: {name!r} glued in cells {seen[name]}, {i}"
+                seen[name] = i
