@@ -119,7 +119,7 @@ _ENTRIES = [
         0.8,
         "1/s",
         "§3.4",
-        "required $\\zeta\\omega_n$",
+        "required decay rate",
         symbol="$\\zeta\\omega_n$",
         printed="4/5",
     ),
