@@ -73,7 +73,7 @@ def test_one_panel_per_recording_with_the_chosen_law_thicker(diagnosed):
     assert isinstance(fig, Figure)
     assert len(fig.axes) == len(panels)
     for ax, (title, data) in zip(fig.axes, panels.items(), strict=True):
-        assert ax.get_title() == f"{title} (chosen: {chosen[title]})"
+        assert ax.get_title() == f"{title}\nchosen: {chosen[title]}"
         lines = law_lines(ax)
         picked = lines[chosen[title]].get_linewidth()
         assert all(

@@ -4,10 +4,14 @@ The check runs a real kernel (as ``make book`` and nbval do) and counts
 :meth:`matplotlib.figure.Figure.draw` calls. Measured with matplotlib 3.11 and
 matplotlib-inline 0.2: a figure from ``plt.subplots`` is drawn three times after its cell
 (pyplot's redraw, the tight-bounding-box pass and the PNG), one from
-:func:`pendulab.plotting.figure` twice.
+:func:`pendulab.plotting.figure` twice (constrained layout's dry run and the PNG). The latter's
+PNG is the figure at its own size, not cropped to a tight box, whose measurement cost about
+85 ms a figure (chapter 7: 6.8 -> 6.2 s for 7 figures).
 """
 
 from __future__ import annotations
+
+import base64
 
 import nbformat
 import pytest
@@ -26,13 +30,23 @@ from pendulab import plotting
 """
 
 
-def _draws_per_figure(make_figure: str) -> tuple[int, list[str]]:
+def _draws_per_figure(make_figure: str) -> tuple[int, dict]:
     """Draw calls of one figure made by ``make_figure`` in a fresh kernel, and its outputs."""
     cells = [COUNT_DRAWS, f"fig, ax = {make_figure}\nax.plot([0, 1], [1, 0])", "print(len(draws))"]
     notebook = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(c) for c in cells])
     NotebookClient(notebook, timeout=120, kernel_name="python3").execute()
-    shown = [kind for output in notebook.cells[1].outputs for kind in output.get("data", {})]
+    shown = {
+        kind: v
+        for output in notebook.cells[1].outputs
+        for kind, v in output.get("data", {}).items()
+    }
     return int(notebook.cells[2].outputs[0]["text"]), shown
+
+
+def _png_size(encoded: str) -> tuple[int, int]:
+    """Width and height (px) from a base64 PNG's header."""
+    header = base64.b64decode(encoded)[16:24]
+    return int.from_bytes(header[:4], "big"), int.from_bytes(header[4:], "big")
 
 
 @pytest.mark.parametrize(
@@ -42,3 +56,6 @@ def test_book_figures_are_drawn_once_per_display(make_figure, expected):
     draws, shown = _draws_per_figure(make_figure)
     assert draws == expected
     assert "image/png" in shown
+    if make_figure.startswith("plotting"):
+        # The book's 7 x 3.6 in at 150 dpi, uncropped.
+        assert _png_size(shown["image/png"]) == (1050, 540)

@@ -60,9 +60,7 @@ def plot_friction_laws(panels: dict, chosen: dict | None = None):
                 lw=2.4 if picked else 1.2,
                 label=f"{law} law, fitted",
             )
-        ax.set_title(
-            title + (f" (chosen: {chosen[title]})" if title in chosen else ""), fontsize=9
-        )
+        ax.set_title(title + (f"\nchosen: {chosen[title]}" if title in chosen else ""), fontsize=9)
         ax.set_xlabel(r"amplitude $A$ (°)")
     axes.flat[0].set_ylabel(r"equivalent damping ratio $\zeta_{eq}$")
     handles, labels = axes.flat[0].get_legend_handles_labels()

@@ -85,6 +85,23 @@ def _draw_inline_figures_once() -> None:
     if get_ipython() is None or "inline" not in mpl.get_backend():
         return
     plt.uninstall_repl_displayhook()
+    _render_at_figure_size()
+
+
+def _render_at_figure_size() -> None:
+    """Render inline PNGs at the figure's own size, not cropped to a tight bounding box.
+
+    The book's figures use constrained layout, which already fits every label, title and
+    legend inside the figure; ``bbox_inches="tight"`` (the inline backend's default) measures
+    that box by drawing the figure once more before drawing its PNG, about 85 ms a figure.
+    The inline backend reads its configuration again when pyplot loads it, at the first
+    figure, so the configuration is changed as well as the formatter.
+    """
+    from matplotlib_inline.backend_inline import InlineBackend, set_matplotlib_formats
+
+    config = InlineBackend.instance()
+    config.print_figure_kwargs = {**config.print_figure_kwargs, "bbox_inches": None}
+    set_matplotlib_formats(*config.figure_formats)
 
 
 def figure(nrows: int = 1, ncols: int = 1, **kwargs):
