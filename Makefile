@@ -32,7 +32,7 @@ export OMP_NUM_THREADS = 1
 test: $(STAMP)
 	$(BIN)/ruff check pendulab tests benchmarks book
 	$(BIN)/ruff format --check pendulab tests benchmarks book
-	$(BIN)/python -m pytest -n 2 --dist loadfile \
+	PENDULAB_CHECK_FIGURE_BOUNDS=1 $(BIN)/python -m pytest -n 2 --dist loadfile \
 		--nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg
 
 lint: $(STAMP)

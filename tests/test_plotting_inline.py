@@ -59,3 +59,36 @@ def test_book_figures_are_drawn_once_per_display(make_figure, expected):
     if make_figure.startswith("plotting"):
         # The book's 7 x 3.6 in at 150 dpi, uncropped.
         assert _png_size(shown["image/png"]) == (1050, 540)
+
+
+def test_check_figure_bounds_names_the_side_that_would_be_cut():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from pendulab import plotting
+
+    fig, ax = plotting.figure()
+    ax.plot([0, 1], [1, 0])
+    plotting.check_figure_bounds(fig)  # constrained layout fits it
+    fig.text(0.98, 0.5, "a label that runs off the right edge")
+    with pytest.raises(ValueError, match=r"px right\): enlarge"):
+        plotting.check_figure_bounds(fig)
+    matplotlib.pyplot.close(fig)
+
+
+def test_make_test_refuses_a_cut_off_notebook_figure(monkeypatch):
+    # With PENDULAB_CHECK_FIGURE_BOUNDS=1 (make test's nbval) the cell shows the error, which
+    # nbval reports; without it, the figure is rendered as it is.
+    cells = [
+        "from pendulab import plotting\nfig, ax = plotting.figure()\n"
+        "_ = fig.text(0.98, 0.5, 'a label that runs off the right edge')"
+    ]
+    for check, expected in (("1", "beyond its canvas"), ("0", None)):
+        monkeypatch.setenv("PENDULAB_CHECK_FIGURE_BOUNDS", check)
+        notebook = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(c) for c in cells])
+        NotebookClient(notebook, timeout=120, kernel_name="python3").execute()
+        text = str(notebook.cells[0].outputs)
+        if expected:
+            assert expected in text
+        else:
+            assert "beyond its canvas" not in text and "image/png" in text

@@ -14,7 +14,16 @@ Plot functions take numbers (arrays, models) and return the matplotlib
 from .frequency import plot_bode, plot_nyquist
 from .friction import plot_friction_laws
 from .root_locus import plot_root_locus
-from .style import COLORS, CURVE_COLORS, LEGEND_OUTSIDE, STYLE, figure, use_style
+from .style import (
+    CHECK_BOUNDS,
+    COLORS,
+    CURVE_COLORS,
+    LEGEND_OUTSIDE,
+    STYLE,
+    check_figure_bounds,
+    figure,
+    use_style,
+)
 from .sweeps import plot_local_damping, plot_noise_sensitivity, plot_parameter_sweep, plot_xy
 from .time_responses import plot_response_grid, plot_series, plot_step_detail
 
@@ -25,6 +34,8 @@ __all__ = [
     "LEGEND_OUTSIDE",
     "use_style",
     "figure",
+    "CHECK_BOUNDS",
+    "check_figure_bounds",
     "plot_series",
     "plot_response_grid",
     "plot_step_detail",

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import sys
 
 import matplotlib as mpl
@@ -14,7 +15,13 @@ __all__ = [
     "LEGEND_OUTSIDE",
     "use_style",
     "figure",
+    "CHECK_BOUNDS",
+    "check_figure_bounds",
 ]
+
+#: Environment variable: ``1`` (``make test`` sets it for nbval) refuses, in a notebook, a figure
+#: whose content would be cut off by its canvas (:func:`check_figure_bounds`).
+CHECK_BOUNDS = "PENDULAB_CHECK_FIGURE_BOUNDS"
 
 #: Colours, each with one meaning across the book. Grey is the recording and nothing else;
 #: black is for reference lines (axes, 0 dB, marked frequencies); blue is our model, red the
@@ -102,6 +109,49 @@ def _render_at_figure_size() -> None:
     config = InlineBackend.instance()
     config.print_figure_kwargs = {**config.print_figure_kwargs, "bbox_inches": None}
     set_matplotlib_formats(*config.figure_formats)
+    if os.environ.get(CHECK_BOUNDS) == "1":
+        from IPython import get_ipython
+        from matplotlib.figure import Figure
+
+        formatter = get_ipython().display_formatter.formatters["image/png"]
+        render = formatter.lookup_by_type(Figure)
+
+        def checked(fig, render=render):
+            check_figure_bounds(fig)
+            return render(fig)
+
+        formatter.for_type(Figure, checked)
+
+
+def check_figure_bounds(fig, tolerance: float = 1.0) -> None:
+    """Raise if anything drawn lies outside the figure's canvas (it would be cut off).
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The figure, drawn here.
+    tolerance : float, default 1.0
+        Overflow allowed on each side (px).
+
+    Raises
+    ------
+    ValueError
+        Naming each side and by how many pixels the content overflows.
+    """
+    fig.canvas.draw()
+    box = fig.get_tightbbox(fig.canvas.get_renderer()).transformed(fig.dpi_scale_trans)
+    overflow = {
+        "left": -box.x0,
+        "bottom": -box.y0,
+        "right": box.x1 - fig.bbox.width,
+        "top": box.y1 - fig.bbox.height,
+    }
+    cut = [f"{pixels:.0f} px {side}" for side, pixels in overflow.items() if pixels > tolerance]
+    if cut:
+        raise ValueError(
+            "figure content extends beyond its canvas (" + ", ".join(cut) + "): enlarge the "
+            "figure, or fit the legend or titles inside it"
+        )
 
 
 def figure(nrows: int = 1, ncols: int = 1, **kwargs):
