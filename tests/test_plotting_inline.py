@@ -52,7 +52,9 @@ def _png_size(encoded: str) -> tuple[int, int]:
 @pytest.mark.parametrize(
     ("make_figure", "expected"), [("plt.subplots()", 3), ("plotting.figure()", 2)]
 )
-def test_book_figures_are_drawn_once_per_display(make_figure, expected):
+def test_book_figures_are_drawn_once_per_display(make_figure, expected, monkeypatch):
+    # As the book renders them: without make test's bounds check, which draws once more.
+    monkeypatch.delenv("PENDULAB_CHECK_FIGURE_BOUNDS", raising=False)
     draws, shown = _draws_per_figure(make_figure)
     assert draws == expected
     assert "image/png" in shown
