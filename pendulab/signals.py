@@ -26,6 +26,11 @@ __all__ = [
 ]
 
 
+def _final_value(x: np.ndarray) -> float:
+    """Where a signal ends: the median of its last tenth (its unit)."""
+    return float(np.median(x[-max(1, len(x) // 10) :]))
+
+
 def crossing_indices(
     signal: np.ndarray, hysteresis: float = 0.1, rest: float | None = None
 ) -> np.ndarray:
@@ -53,7 +58,7 @@ def crossing_indices(
     """
     x = np.asarray(signal, dtype=float)
     if rest is None:
-        rest = float(np.median(x[-max(1, len(x) // 10) :]))
+        rest = _final_value(x)
     x = x - rest
     band = hysteresis * float(np.max(np.abs(x)))
     if band == 0.0:
@@ -90,7 +95,7 @@ def oscillation_centre(signal: np.ndarray, hysteresis: float = 0.1) -> float:
     median = float(np.median(x))
     crossings = crossing_indices(x, hysteresis, rest=median)
     if len(crossings) < 2:  # no swing back and forth: where it ends
-        return float(np.median(x[-max(1, len(x) // 10) :]))
+        return _final_value(x)
     return float(np.median(x[crossings[0] :]))
 
 

@@ -280,12 +280,17 @@ def _jacobian(tau, params, kappa: float | None = 1.0):
     return jacobian, through(0.0, wd * (-_C2 * integral_y + 2.0 * k * _C4 * integral_y2))
 
 
-def _initial_frequency(t: np.ndarray, x: np.ndarray) -> tuple[float, float]:
-    """Rough (sigma, omega_d) from the spectrum peak and the decay of the peaks."""
+def _initial_frequency(
+    t: np.ndarray, x: np.ndarray, centre: float | None = None
+) -> tuple[float, float]:
+    """Rough (sigma, omega_d) from the spectrum peak and the decay of the peaks.
+
+    ``centre`` is :func:`~pendulab.signals.oscillation_centre` of ``x``, if already known.
+    """
     dt = t[1] - t[0]
     # About the swing's centre, not the last tenth's median: a record cut mid-swing would
     # leave a step whose leakage near 0 Hz outweighs the swing's own peak.
-    x = x - oscillation_centre(x)
+    x = x - (oscillation_centre(x) if centre is None else centre)
     n = 1 << int(np.ceil(np.log2(len(x) * 8)))
     spectrum = np.abs(np.fft.rfft(x * np.hanning(len(x)), n))
     frequency = np.fft.rfftfreq(n, dt)
@@ -355,13 +360,14 @@ def fit_damped_sinusoid(
     t = np.asarray(t, dtype=float)
     x = np.asarray(theta, dtype=float)
     tau = t - t[0]
-    sigma0, wd0 = _initial_frequency(t, x)
+    centre = oscillation_centre(x)
+    sigma0, wd0 = _initial_frequency(t, x, centre)
     if amplitude_law:
         # The spectrum's peak is the swing's mean frequency; the model's omega_d is the
         # small-amplitude one. Start from it through the amplitude law, at the window-weighted
         # mean square amplitude: without this, large swings started the least squares far off,
         # which cost ~45 iterations and at 80-160 deg ended in wrong minima (-19 % at 130 deg).
-        centred = x - oscillation_centre(x)
+        centred = x - centre
         window = np.hanning(len(x))
         with np.errstate(over="ignore", invalid="ignore"):
             r2 = 2.0 * float(np.sum(window * centred**2) / np.sum(window))

@@ -117,6 +117,13 @@ EXERCISE_BENCH_EXPERIMENTS: list[Experiment] = [
 ]
 
 
+#: Each rig of ``data/exercises/`` with its recordings, in the order they are written.
+_RIGS = (
+    (EXERCISE_TRUTH, EXERCISE_EXPERIMENTS),
+    (EXERCISE_BENCH_TRUTH, EXERCISE_BENCH_EXPERIMENTS),
+)
+
+
 def exercise_files() -> list[tuple[TruthModel, Experiment | LoopExperiment]]:
     """Every recording of ``data/exercises/`` with the rig it is recorded on.
 
@@ -126,9 +133,7 @@ def exercise_files() -> list[tuple[TruthModel, Experiment | LoopExperiment]]:
         Rig B's recordings (:data:`EXERCISE_EXPERIMENTS`), then the bench's, in the
         order they are written.
     """
-    return [(EXERCISE_TRUTH, e) for e in EXERCISE_EXPERIMENTS] + [
-        (EXERCISE_BENCH_TRUTH, e) for e in EXERCISE_BENCH_EXPERIMENTS
-    ]
+    return [(truth, e) for truth, experiments in _RIGS for e in experiments]
 
 
 def exercise_dead_times() -> dict[str, float]:
@@ -154,9 +159,10 @@ def exercise_recordings() -> dict[str, pd.DataFrame]:
         ``t, u, phi``; the plant steps ``t, u, theta``; the tap
         ``t, r, u, theta``.
     """
-    return synthesize(EXERCISE_TRUTH, EXERCISE_EXPERIMENTS) | synthesize(
-        EXERCISE_BENCH_TRUTH, EXERCISE_BENCH_EXPERIMENTS
-    )
+    recordings = {}
+    for truth, experiments in _RIGS:
+        recordings.update(synthesize(truth, experiments))
+    return recordings
 
 
 def write_exercise_data(folder: str | Path) -> list[Path]:
@@ -178,5 +184,8 @@ def write_exercise_data(folder: str | Path) -> list[Path]:
     NotADirectoryError
         If ``folder`` exists and is not a folder.
     """
-    written = write_reference_data(folder, EXERCISE_TRUTH, EXERCISE_EXPERIMENTS)
-    return written + write_reference_data(folder, EXERCISE_BENCH_TRUTH, EXERCISE_BENCH_EXPERIMENTS)
+    return [
+        path
+        for truth, experiments in _RIGS
+        for path in write_reference_data(folder, truth, experiments)
+    ]

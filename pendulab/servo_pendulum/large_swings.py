@@ -30,7 +30,7 @@ from ..identification.friction_law import FrictionLaw, identify_friction_law
 from ..notation import number
 from ..sensors import Encoder
 from .experiments import Experiment, simulate_experiment
-from .free_response import identify_free_response
+from .free_response import FreeResponseIdentification, identify_free_response
 from .models import pendulum_period_ratio
 from .truth import PendulumTruth, TruthModel
 
@@ -48,6 +48,7 @@ __all__ = [
     "FrictionCase",
     "friction_law_cases",
     "friction_case_table",
+    "friction_case_errors",
     "held_start_case",
 ]
 
@@ -373,11 +374,38 @@ def friction_case_table(cases: dict[str, FrictionCase]) -> pd.DataFrame:
     return frame
 
 
+def friction_case_errors(cases: dict[str, FrictionCase]) -> dict[str, float]:
+    """The largest relative error of each test's friction coefficients, over the cases.
+
+    Parameters
+    ----------
+    cases : dict of str to FrictionCase
+        The output of :func:`friction_law_cases`.
+
+    Returns
+    -------
+    dict
+        ``"law"`` (the half-cycle diagnostic) and ``"fit"`` (the nonlinear fit): the largest
+        ``|estimate / truth - 1|`` over every coefficient the truths have (dimensionless).
+    """
+    attributes = [attribute for _, attribute, _, _ in _TERMS.values()]
+
+    def worst(source) -> float:
+        return max(
+            abs(getattr(source(case), a) / getattr(case.truth, a) - 1.0)
+            for case in cases.values()
+            for a in attributes
+            if getattr(case.truth, a) > 0
+        )
+
+    return {"law": worst(lambda case: case.law), "fit": worst(lambda case: case.fit)}
+
+
 def held_start_case(
     release: float = float(np.deg2rad(60.0)),
     held: float = 1.0,
     truth: TruthModel = BENCH_TRUTH,
-):
+) -> FreeResponseIdentification:
     """The bench recorded from ``held`` seconds before the release.
 
     Parameters

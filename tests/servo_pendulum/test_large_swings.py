@@ -208,3 +208,12 @@ def test_friction_case_table_names_the_truth_and_both_findings(cases):
         assert table.loc[name, "half-cycle diagnostic"].startswith(f"{name}: ")
         assert table.loc[name, "nonlinear fit"].startswith(f"{name}: ")
         assert " ± " in table.loc[name, "nonlinear fit"]
+
+
+def test_friction_case_errors_are_the_worst_coefficient_of_each_test(cases):
+    # Measured: the diagnostic 7.7e-4 (its first-order energy balance), the fit 4.5e-5.
+    errors = large_swings.friction_case_errors(cases)
+    assert set(errors) == {"law", "fit"}
+    assert errors["law"] < 2.5e-3
+    assert errors["fit"] < 1.5e-4
+    assert errors["fit"] < errors["law"]  # the chapter's claim: the fit is the one that measures
